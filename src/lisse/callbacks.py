@@ -1,0 +1,159 @@
+"""Callbacks the time loop calls after each step: output frames, probes, progress.
+
+Each callback has `start(sim)`, `after_step(sim)` and `finish(sim)`; each keeps its own schedule,
+so the solver has no output or probe branches.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .io import write_probes_csv, write_pvd, write_vtu
+
+
+class Callback:
+    def start(self, sim) -> None:
+        pass
+
+    def after_step(self, sim) -> None:
+        pass
+
+    def finish(self, sim) -> None:
+        pass
+
+
+class Every:
+    """A schedule: fires at t = 0, interval, 2 interval, ... (at the first step past each)."""
+
+    def __init__(self, interval: float):
+        self.interval = interval
+        self.k = 0
+
+    def due(self, t: float) -> bool:
+        if t >= self.k * self.interval - 1e-12 * max(1.0, abs(t)):
+            self.k = int(math.floor(t / self.interval + 1e-9)) + 1
+            return True
+        return False
+
+
+class FrameWriter(Callback):
+    """VTU frames and the PVD collection, about `frames` over the run plus the first and last."""
+
+    def __init__(self, out: Path, frames: int, t_end: float):
+        self.out = Path(out)
+        self.every = Every(t_end / frames)
+        self.entries: list[tuple[float, str]] = []
+        self.io_s = 0.0
+
+    def write(self, sim) -> None:
+        t0 = time.perf_counter()
+        system = sim.system
+        system.refresh()
+        ps = system.particles
+        order = ps.by_id()
+        name = f"particles_{len(self.entries):04d}.vtu"
+        write_vtu(self.out / name, ps.x[order, : system.dim], {
+            "velocity": ps.v[order], "density": ps.rho[order], "pressure": system.scheme.p[order],
+            "kind": ps.kind[order].astype(np.int32), "id": ps.id[order],
+        })
+        self.entries.append((sim.t, name))
+        write_pvd(self.out / "particles.pvd", self.entries)
+        self.io_s += time.perf_counter() - t0
+
+    def start(self, sim) -> None:
+        self.every.due(sim.t)
+        self.write(sim)
+
+    def after_step(self, sim) -> None:
+        if self.every.due(sim.t):
+            self.write(sim)
+
+    def finish(self, sim) -> None:
+        if self.entries[-1][0] < sim.t:
+            self.write(sim)
+
+
+class ProbeRecorder(Callback):
+    """Samples every probe of the case at a fixed interval of simulated time."""
+
+    def __init__(self, probes, interval: float, out: Path | None):
+        self.probes = list(probes)
+        self.every = Every(interval)
+        self.rows: list[list[float]] = []
+        self.out = Path(out) if out is not None else None
+        self.io_s = 0.0
+
+    def sample(self, sim) -> None:
+        t0 = time.perf_counter()
+        sim.system.refresh()
+        sim.system.note_wall_crossings()
+        self.rows.append([sim.t] + [p.sample(sim.system) for p in self.probes])
+        self.io_s += time.perf_counter() - t0
+
+    def start(self, sim) -> None:
+        self.every.due(sim.t)
+        self.sample(sim)
+
+    def after_step(self, sim) -> None:
+        if self.every.due(sim.t):
+            self.sample(sim)
+
+    def finish(self, sim) -> None:
+        if self.rows[-1][0] < sim.t:
+            self.sample(sim)
+        if self.out is not None:
+            write_probes_csv(self.out / "probes.csv", [p.name for p in self.probes], self.rows)
+
+    def series(self) -> dict[str, np.ndarray]:
+        a = np.array(self.rows, dtype=float)
+        out = {"t": a[:, 0]}
+        for k, p in enumerate(self.probes):
+            out[p.name] = a[:, k + 1]
+        return out
+
+
+class Progress(Callback):
+    """A one-line progress bar on a terminal: simulated time, dt, steps per second, ETA."""
+
+    def __init__(self, stream=None, every_s: float = 0.25):
+        self.stream = stream or sys.stderr
+        self.every_s = every_s
+        self._last = 0.0
+
+    def start(self, sim) -> None:
+        self._t0 = time.perf_counter()
+        self._last = self._t0
+
+    def after_step(self, sim) -> None:
+        now = time.perf_counter()
+        if now - self._last < self.every_s:
+            return
+        self._last = now
+        self._draw(sim, now)
+
+    def _draw(self, sim, now) -> None:
+        el = now - self._t0
+        frac = min(1.0, sim.t / sim.case.t_end)
+        rate = sim.step / el if el > 0 else 0.0
+        eta = el * (1 - frac) / frac if frac > 0 else float("nan")
+        width = 24
+        bar = "#" * int(frac * width) + "-" * (width - int(frac * width))
+        self.stream.write(f"\r[{bar}] t = {sim.t:.4g}/{sim.case.t_end:g} s  dt = {sim.dt:.3g} s  "
+                          f"{rate:.0f} steps/s  ETA {_hms(eta)}   ")
+        self.stream.flush()
+
+    def finish(self, sim) -> None:
+        self._draw(sim, time.perf_counter())
+        self.stream.write("\n")
+        self.stream.flush()
+
+
+def _hms(s: float) -> str:
+    if not math.isfinite(s):
+        return "--:--"
+    s = int(round(s))
+    return f"{s // 3600:d}:{s % 3600 // 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60:02d}:{s % 60:02d}"

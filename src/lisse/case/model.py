@@ -1,0 +1,156 @@
+"""The Case: everything a run needs, validated, in SI units.
+
+A Case holds shapes, not particles: particles are made from the shapes at the spacing dp when a
+Simulation starts, so changing dp (for instance with `--set dp=0.01`) changes the resolution of
+the whole case consistently.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+from typing import Any
+
+from ..geometry import Box, Tank
+from ..integrators import INTEGRATORS
+from ..kernels import KERNELS
+
+DENSITY_MODELS = ("continuity", "summation")
+BOUNDARY_MODELS = ("dynamic",)
+
+
+class CaseError(ValueError):
+    """A case that cannot be run: the message names the field, the value and what is allowed."""
+
+
+@dataclass(frozen=True)
+class FluidBlock:
+    """A block of fluid filling `shape` at rest (or moving at `velocity` [m/s])."""
+
+    shape: Box
+    velocity: tuple = ()
+    hydrostatic: bool = True  # start with the hydrostatic density of a still column
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    dim: int
+    dp: float  # particle spacing [m]
+    t_end: float  # simulated time [s]
+    fluids: tuple  # FluidBlock, ...
+    walls: tuple = ()  # Tank, ...
+    description: str = ""
+    rho0: float = 1000.0  # reference density [kg/m^3]
+    gravity: tuple = (0.0, -9.81)  # [m/s^2]
+    coef_sound: float = 20.0  # c0 = coef_sound * sqrt(|g| H), H the deepest fluid block [-]
+    c0: float | None = None  # speed of sound [m/s]; overrides coef_sound when given
+    kernel: str = "wendland_c2"
+    h_over_dp: float = 1.5  # smoothing length h = h_over_dp * dp [-]
+    density: str = "continuity"
+    alpha: float = 0.02  # artificial viscosity [-]
+    delta: float = 0.1  # delta-SPH density diffusion; 0 switches it off [-]
+    boundary: str = "dynamic"
+    integrator: str = "symplectic"
+    cfl: float = 0.2  # [-]
+    probes: tuple = ()
+    frames: int = 50  # output frames over the run (besides the initial one)
+    probe_every: float | None = None  # probe sampling interval [s]; default t_end / 300
+    extras: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.validate()
+
+    # -- validation -------------------------------------------------------------------------
+    def validate(self) -> None:
+        def bad(name, value, allowed):
+            raise CaseError(f"{name}: got {value!r}; allowed: {allowed}")
+
+        if self.dim not in (1, 2, 3):
+            bad("dim", self.dim, "1, 2 or 3")
+        for name in ("dp", "t_end", "rho0", "coef_sound", "h_over_dp", "cfl"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v <= 0:
+                bad(name, v, "a finite number > 0")
+        if self.cfl > 1.0:
+            bad("cfl", self.cfl, "a number in (0, 1]")
+        for name in ("alpha", "delta"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
+                bad(name, v, "a finite number >= 0")
+        if self.c0 is not None and not (math.isfinite(self.c0) and self.c0 > 0):
+            bad("c0", self.c0, "a finite number > 0, or unset")
+        if self.kernel not in KERNELS:
+            bad("kernel", self.kernel, ", ".join(sorted(KERNELS)))
+        if self.density not in DENSITY_MODELS:
+            bad("density", self.density, ", ".join(DENSITY_MODELS))
+        if self.boundary not in BOUNDARY_MODELS:
+            bad("boundary", self.boundary, ", ".join(BOUNDARY_MODELS))
+        if self.integrator not in INTEGRATORS:
+            bad("integrator", self.integrator, ", ".join(INTEGRATORS))
+        if not isinstance(self.frames, int) or self.frames < 1:
+            bad("frames", self.frames, "an integer >= 1")
+        if self.probe_every is not None and not (self.probe_every > 0):
+            bad("probe_every", self.probe_every, "a number > 0, or unset")
+        if len(self.gravity) != self.dim:
+            bad("gravity", self.gravity, f"{self.dim} components")
+        if not self.fluids:
+            bad("fluids", self.fluids, "at least one fluid block")
+        for k, b in enumerate(self.fluids):
+            if b.shape.dim != self.dim:
+                bad(f"fluids[{k}]", b.shape, f"a {self.dim}D shape")
+        for k, w in enumerate(self.walls):
+            if not isinstance(w, Tank) or w.dim != self.dim:
+                bad(f"walls[{k}]", w, f"a {self.dim}D Tank")
+        if self.c0 is None and self.g_norm == 0:
+            bad("c0", None, "a speed of sound when there is no gravity")
+
+    # -- derived quantities -----------------------------------------------------------------
+    @property
+    def g_norm(self) -> float:
+        return math.sqrt(sum(g * g for g in self.gravity))
+
+    @property
+    def h(self) -> float:
+        return self.h_over_dp * self.dp
+
+    @property
+    def depth(self) -> float:
+        """The height of the deepest fluid block [m]."""
+        return max(b.shape.hi[-1] - b.shape.lo[-1] for b in self.fluids)
+
+    @property
+    def sound_speed(self) -> float:
+        if self.c0 is not None:
+            return float(self.c0)
+        return self.coef_sound * math.sqrt(self.g_norm * self.depth)
+
+    def with_overrides(self, **values: Any) -> "Case":
+        """A copy with fields replaced (validated again)."""
+        known = {f.name for f in fields(self)}
+        for k in values:
+            if k not in known:
+                raise CaseError(f"{k}: unknown case field; allowed: {', '.join(sorted(OVERRIDABLE))}")
+        return replace(self, **values)
+
+
+# Fields that `lisse run NAME --set key=value` accepts, with the type each value is read as.
+OVERRIDABLE = {
+    "dp": float, "t_end": float, "kernel": str, "coef_sound": float, "c0": float, "alpha": float,
+    "cfl": float, "h_over_dp": float, "delta": float, "density": str, "integrator": str,
+    "boundary": str, "rho0": float, "frames": int, "probe_every": float,
+}
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """'key=value' -> (key, typed value); CaseError naming the key and value if it is wrong."""
+    if "=" not in text:
+        raise CaseError(f"--set: expected key=value, got {text!r}")
+    key, raw = (s.strip() for s in text.split("=", 1))
+    if key not in OVERRIDABLE:
+        raise CaseError(f"--set {key}: unknown field; allowed: {', '.join(sorted(OVERRIDABLE))}")
+    typ = OVERRIDABLE[key]
+    try:
+        value = typ(raw)
+    except ValueError:
+        raise CaseError(f"--set {key}: {raw!r} is not a valid {typ.__name__}") from None
+    return key, value

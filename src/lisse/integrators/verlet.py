@@ -1,0 +1,62 @@
+"""Verlet time stepping (Verlet 1967; Monaghan 1989; as in DualSPHysics, Dominguez et al. 2022,
+eqs. 17-19). One rate evaluation per step.
+
+  v^{n+1} = v^{n-1} + 2 dt a^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,  x^{n+1} = x^n + dt v^n + dt^2/2 a^n;
+every `euler_every` steps (default 40) an Euler step v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt D^n
+decouples the two leapfrog chains.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def _verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler):
+    for i in prange(x.shape[0]):
+        if euler:
+            rn = rho[i] + dt * drho[i]
+        else:
+            rn = rho_prev[i] + 2.0 * dt * drho[i]
+        rho_prev[i] = rho[i]
+        rho[i] = rn
+        for d in range(3):
+            if euler:
+                vn = v[i, d] + dt * acc[i, d]
+            else:
+                vn = v_prev[i, d] + 2.0 * dt * acc[i, d]
+            x[i, d] += dt * v[i, d] + 0.5 * dt * dt * acc[i, d]
+            v_prev[i, d] = v[i, d]
+            v[i, d] = vn
+
+
+class Verlet:
+    name = "verlet"
+    evaluations_per_step = 1
+
+    def __init__(self, timestep, euler_every: int = 40):
+        self.timestep = timestep
+        self.euler_every = euler_every
+        self._count = 0
+
+    def setup(self, system) -> None:
+        ps = system.particles
+        for name, like in (("v_prev", ps.v), ("rho_prev", ps.rho)):
+            if name not in ps.fields:
+                ps.add_field(name, like.copy())
+
+    def state(self) -> dict:
+        return {"verlet_count": self._count}
+
+    def set_state(self, state: dict) -> None:
+        self._count = int(state.get("verlet_count", 0))
+
+    def step(self, system, t: float, dt_max: float) -> float:
+        acc, drho = system.rates(t)
+        dt = min(self.timestep(*system.time_step_limits()), dt_max)
+        ps = system.particles
+        euler = self._count % self.euler_every == 0
+        _verlet(ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler)
+        self._count += 1
+        system.constrain(t + dt)
+        return dt

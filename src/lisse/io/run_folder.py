@@ -1,0 +1,71 @@
+"""The run folder: what `lisse run` writes and `lisse.load_run` reads back.
+
+  particles.pvd, particles_NNNN.vtu   frames (position, velocity, density, pressure, kind, id)
+  probes.csv                          header row `t,<probe>,...`, one row per sample, SI units
+  summary.json                        the run's facts (case, sizes, steps, timings, escapes, ...)
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .atomic import write_text
+from .vtk import read_pvd, read_vtu
+
+
+def write_probes_csv(path, names: list[str], rows: list[list[float]]) -> None:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["t", *names])
+    for r in rows:
+        w.writerow([f"{v:.10g}" for v in r])
+    write_text(path, buf.getvalue())
+
+
+def write_summary(path, summary: dict) -> None:
+    write_text(path, json.dumps(summary, indent=2, sort_keys=True) + "\n")
+
+
+@dataclass
+class Run:
+    """A finished (or stopped) run read from its folder."""
+
+    path: Path
+    summary: dict
+    probes: dict
+    times: np.ndarray
+    _files: list
+
+    def frame(self, k: int) -> dict:
+        """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays."""
+        points, data = read_vtu(self._files[k])
+        dim = int(self.summary.get("dim", 3))
+        return {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
+                "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
+
+    def __len__(self) -> int:
+        return len(self._files)
+
+
+def load_run(path) -> Run:
+    """Read a run folder written by `lisse run` / `Simulation.run`."""
+    path = Path(path)
+    if not (path / "summary.json").is_file():
+        raise FileNotFoundError(f"{path}: not a lisse run folder (no summary.json)")
+    summary = json.loads((path / "summary.json").read_text())
+    probes: dict[str, np.ndarray] = {}
+    pfile = path / "probes.csv"
+    if pfile.is_file():
+        with open(pfile, newline="") as fh:
+            rows = list(csv.reader(fh))
+        if rows:
+            cols = list(zip(*rows[1:])) if len(rows) > 1 else [[] for _ in rows[0]]
+            for name, col in zip(rows[0], cols):
+                probes[name] = np.array(col, dtype=float)
+    entries = read_pvd(path / "particles.pvd") if (path / "particles.pvd").is_file() else []
+    return Run(path, summary, probes, np.array([t for t, _ in entries]), [f for _, f in entries])

@@ -1,0 +1,66 @@
+"""The smoothing-kernel model object shared by every kernel.
+
+A kernel is written W(r, h) = sigma_d / h^d * f(q), q = r / h, with f a dimensionless shape
+function of compact support q < support and sigma_d the normalisation in d = 1, 2, 3
+dimensions, so that the integral of W over space is 1. Its derivative is
+dW/dr = sigma_d / h^(d+1) * f'(q). Units: W in 1/m^d, dW/dr in 1/m^(d+1).
+
+The shape function f and its derivative are Numba-compiled functions; the compiled
+interaction loops take them as arguments, so each kernel gets its own specialised loop.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A smoothing kernel: name, support radius in units of h, shape function and normalisation.
+
+    Attributes
+    ----------
+    name: the name used in case files (``kernel = "wendland_c2"``).
+    support: the support radius in units of h (the kernel vanishes for r >= support * h).
+    f, df: compiled shape function f(q) and its derivative f'(q).
+    sigma: normalisation sigma_d for d = 1, 2, 3 (index d - 1).
+    reference: where the kernel and its normalisation come from.
+    """
+
+    name: str
+    support: float
+    f: Callable = field(repr=False)
+    df: Callable = field(repr=False)
+    sigma: tuple[float, float, float] = field(repr=False)
+    reference: str = ""
+    f_1d: Callable | None = field(default=None, repr=False)
+    df_1d: Callable | None = field(default=None, repr=False)
+
+    def shape(self, dim: int) -> tuple[Callable, Callable]:
+        """The compiled pair (f, f') for this dimension (Wendland kernels differ in 1D)."""
+        if dim == 1 and self.f_1d is not None:
+            return self.f_1d, self.df_1d
+        return self.f, self.df
+
+    def radius(self, h: float) -> float:
+        """The support radius in metres for smoothing length h."""
+        return self.support * h
+
+    def sigma_d(self, dim: int) -> float:
+        if dim not in (1, 2, 3):
+            raise ValueError(f"dim must be 1, 2 or 3, got {dim!r}")
+        return self.sigma[dim - 1]
+
+    def w(self, r, h: float, dim: int) -> np.ndarray:
+        """W(r, h) in 1/m^dim, vectorised over r (plain NumPy, for tests and post-processing)."""
+        q = np.asarray(r, dtype=float) / h
+        f = self.shape(dim)[0]
+        return self.sigma_d(dim) / h**dim * np.vectorize(f, otypes=[float])(q)
+
+    def dwdr(self, r, h: float, dim: int) -> np.ndarray:
+        """dW/dr in 1/m^(dim+1), vectorised over r."""
+        q = np.asarray(r, dtype=float) / h
+        df = self.shape(dim)[1]
+        return self.sigma_d(dim) / h ** (dim + 1) * np.vectorize(df, otypes=[float])(q)

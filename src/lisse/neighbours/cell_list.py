@@ -1,0 +1,186 @@
+"""Uniform-grid cell-linked list, the production neighbour search (Monaghan & Lattanzio 1985;
+Dominguez et al. 2011 for the sorted-cell form used by DualSPHysics).
+
+Space is cut into cubic cells of side >= the kernel support radius, so every neighbour of a
+particle lies in its own cell or one of the adjacent cells (3, 9 or 27 cells in 1D, 2D, 3D).
+Particles are counting-sorted by cell index (x fastest, then y, then z), and the particle arrays
+are reordered in that order, so the particles of three cells adjacent along x are one
+contiguous range of memory: a 2D search reads 3 ranges, a 3D search 9.
+
+The grid always has three axes; unused axes (y, z in 1D, z in 2D) have one cell, so a single
+compiled code path serves every dimension. Each used axis has one empty padding cell on each
+side, so the neighbour ranges never need bounds checks. Positions outside the grid are clamped
+into the outermost real cell (they are removed as escaped before the next search).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The cell grid: lower corner, cell size [m], cells per axis (padding included), dimension."""
+
+    lower: np.ndarray  # (3,) lower corner of the domain [m]
+    cell_size: float
+    shape: tuple[int, int, int]
+    dim: int
+
+    @classmethod
+    def covering(cls, lower, upper, radius: float, dim: int) -> "Grid":
+        """The smallest grid of cells of side `radius` covering the box [lower, upper]."""
+        lo = np.zeros(3)
+        lo[:dim] = np.asarray(lower, dtype=float)[:dim]
+        shape = [1, 1, 1]
+        for d in range(dim):
+            span = float(upper[d]) - float(lower[d])
+            shape[d] = max(1, int(math.ceil(span / radius))) + 2
+        return cls(lo, float(radius), tuple(shape), dim)
+
+    @property
+    def n_cells(self) -> int:
+        return self.shape[0] * self.shape[1] * self.shape[2]
+
+
+@njit(cache=True, parallel=True)
+def cell_indices(x, lower, inv_cs, shape, dim, out):
+    """Cell index of every particle into `out` (clamped to the real cells of the grid)."""
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    for i in prange(x.shape[0]):
+        c = 0
+        stride = 1
+        for d in range(3):
+            n = shape[d]
+            k = 0
+            if d < dim:
+                k = int(math.floor((x[i, d] - lower[d]) * inv_cs)) + 1
+                if k < 1:
+                    k = 1
+                elif k > n - 2:
+                    k = n - 2
+            c += k * stride
+            stride *= n
+        out[i] = c
+    return out
+
+
+@njit(cache=True)
+def counting_sort(cells, n_cells, order, start):
+    """Stable counting sort: `order` lists particles by cell, `start[c]:start[c+1]` is cell c."""
+    start[:] = 0
+    for i in range(cells.shape[0]):
+        start[cells[i] + 1] += 1
+    for c in range(n_cells):
+        start[c + 1] += start[c]
+    fill = start[:-1].copy()
+    for i in range(cells.shape[0]):
+        c = cells[i]
+        order[fill[c]] = i
+        fill[c] += 1
+
+
+@njit(cache=True, inline="always")
+def row_range(c, dy, dz, nx, ny, start):
+    """The contiguous particle range of the three cells (ix-1..ix+1, iy+dy, iz+dz) around cell c."""
+    c0 = c - 1 + nx * (dy + ny * dz)
+    return start[c0], start[c0 + 3]
+
+
+@njit(cache=True, inline="always")
+def offsets(dim):
+    """How far the search reaches along y and z: 1 for a used axis, 0 for an unused one."""
+    ry = 1 if dim >= 2 else 0
+    rz = 1 if dim >= 3 else 0
+    return ry, rz
+
+
+class CellList:
+    """Builds the cell list for a set of positions and gives the sorting order.
+
+    `build(x)` returns the permutation that sorts particles by cell; after the caller reorders
+    its arrays with it, `cells` and `start` describe the sorted particles.
+    """
+
+    def __init__(self, grid: Grid):
+        self.grid = grid
+        self.start = np.zeros(grid.n_cells + 1, dtype=np.int64)
+        self._shape = np.array(grid.shape, dtype=np.int64)
+        self._lower = grid.lower.astype(float)
+        self.cells = np.zeros(0, dtype=np.int64)
+        self._order = np.zeros(0, dtype=np.int64)
+
+    def build(self, x: np.ndarray) -> np.ndarray:
+        n = x.shape[0]
+        if self.cells.shape[0] != n:
+            self.cells = np.empty(n, dtype=np.int64)
+            self._order = np.empty(n, dtype=np.int64)
+        cell_indices(x, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.cells)
+        counting_sort(self.cells, self.grid.n_cells, self._order, self.start)
+        order = self._order
+        self.cells = self.cells[order]
+        return order
+
+    @property
+    def args(self):
+        """The arrays and sizes the compiled loops take: (cells, start, nx, ny, dim)."""
+        return self.cells, self.start, self.grid.shape[0], self.grid.shape[1], self.grid.dim
+
+
+@njit(cache=True, parallel=True)
+def _count_pairs(x, cells, start, nx, ny, dim, r2max, counts):
+    ry, rz = offsets(dim)
+    for i in prange(x.shape[0]):
+        c = cells[i]
+        k = 0
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                for j in range(j0, j1):
+                    if j == i:
+                        continue
+                    r2 = 0.0
+                    for d in range(3):
+                        t = x[i, d] - x[j, d]
+                        r2 += t * t
+                    if r2 < r2max:
+                        k += 1
+        counts[i] = k
+
+
+@njit(cache=True)
+def _list_pairs(x, cells, start, nx, ny, dim, r2max, offs, nbrs):
+    ry, rz = offsets(dim)
+    for i in range(x.shape[0]):
+        c = cells[i]
+        k = offs[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                for j in range(j0, j1):
+                    if j == i:
+                        continue
+                    r2 = 0.0
+                    for d in range(3):
+                        t = x[i, d] - x[j, d]
+                        r2 += t * t
+                    if r2 < r2max:
+                        nbrs[k] = j
+                        k += 1
+
+
+def neighbour_lists(cl: CellList, x_sorted: np.ndarray, radius: float):
+    """Neighbours (r < radius, self excluded) of every particle of the sorted positions, as
+    CSR arrays (offsets, indices); a building block for probes, checks and tests."""
+    n = x_sorted.shape[0]
+    counts = np.zeros(n, dtype=np.int64)
+    cells, start, nx, ny, dim = cl.args
+    _count_pairs(x_sorted, cells, start, nx, ny, dim, radius * radius, counts)
+    offs = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(counts, out=offs[1:])
+    nbrs = np.empty(offs[-1], dtype=np.int64)
+    _list_pairs(x_sorted, cells, start, nx, ny, dim, radius * radius, offs, nbrs)
+    return offs, nbrs

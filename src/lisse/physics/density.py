@@ -1,0 +1,47 @@
+"""Density models.
+
+Continuity (Monaghan 1992, eq. 2.6): d rho_i / dt = sum_j m_j (v_i - v_j) . grad_i W_ij,
+integrated in time; the default for free-surface flows, since it needs no correction at the
+free surface.
+
+Summation (Monaghan 1992, eq. 2.4): rho_i = sum_j m_j W_ij (self included) over fluid and wall
+neighbours, recomputed from the positions at every evaluation; exact mass conservation per
+kernel volume, but it underestimates density at a free surface.
+"""
+from dataclasses import dataclass
+
+from numba import njit, prange
+
+from ..neighbours.cell_list import offsets, row_range
+
+
+@dataclass(frozen=True)
+class Continuity:
+    name: str = "continuity"
+
+
+@dataclass(frozen=True)
+class Summation:
+    name: str = "summation"
+
+
+@njit(cache=True, parallel=True, fastmath=True)
+def summation_density(x, mass, kind, cells, start, nx, ny, dim, f, fac_w, inv_h, r2max, rho):
+    """rho_i = sum_j m_j W_ij for fluid particles (kind 0); wall densities are left as they are."""
+    ry, rz = offsets(dim)
+    for i in prange(x.shape[0]):
+        if kind[i] != 0:
+            continue
+        c = cells[i]
+        s = 0.0
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                for j in range(j0, j1):
+                    r2 = 0.0
+                    for d in range(3):
+                        t = x[i, d] - x[j, d]
+                        r2 += t * t
+                    if r2 < r2max:
+                        s += mass[j] * f(r2**0.5 * inv_h)
+        rho[i] = s * fac_w

@@ -1,0 +1,47 @@
+"""Equations of state.
+
+Tait (Batchelor 1967; Monaghan 1994, eq. 3.3 with the weakly-compressible choice of c0):
+p = B ((rho / rho0)^gamma - 1), B = c0^2 rho0 / gamma, so that the speed of sound at rho0 is c0;
+the local speed of sound is c = c0 (rho / rho0)^((gamma - 1) / 2). Units: p [Pa], rho [kg/m^3],
+c [m/s].
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def tait_state(rho, rho0, b, gamma, c0, p, c):
+    """Pressure p and sound speed c of every particle from its density (Tait)."""
+    half = 0.5 * (gamma - 1.0)
+    for i in prange(rho.shape[0]):
+        r = rho[i] / rho0
+        p[i] = b * (r**gamma - 1.0)
+        c[i] = c0 * r**half
+
+
+@dataclass(frozen=True)
+class Tait:
+    """The Tait equation of state for a weakly-compressible liquid."""
+
+    rho0: float  # reference density [kg/m^3]
+    c0: float  # speed of sound at rho0 [m/s]
+    gamma: float = 7.0
+
+    @property
+    def b(self) -> float:
+        """The pressure constant B = c0^2 rho0 / gamma [Pa]."""
+        return self.c0**2 * self.rho0 / self.gamma
+
+    def pressure(self, rho) -> np.ndarray:
+        return self.b * ((np.asarray(rho, dtype=float) / self.rho0) ** self.gamma - 1.0)
+
+    def density(self, p) -> np.ndarray:
+        """The density at pressure p (the inverse of `pressure`)."""
+        return self.rho0 * (1.0 + np.asarray(p, dtype=float) / self.b) ** (1.0 / self.gamma)
+
+    def state(self, rho, p, c) -> None:
+        tait_state(rho, self.rho0, self.b, self.gamma, self.c0, p, c)

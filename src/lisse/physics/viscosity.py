@@ -1,0 +1,20 @@
+"""Viscosity models.
+
+ArtificialViscosity (Monaghan 1992, eq. 4.2): for approaching pairs (v_ij . r_ij < 0)
+Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij, mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),
+eta^2 = 0.01 h^2, c_ij and rho_ij the pair means; Pi_ij [m^5 / (kg s^2)] enters the momentum
+equation beside p_i / rho_i^2 + p_j / rho_j^2. alpha ~ 0.01-0.02 for free-surface water.
+"""
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class ArtificialViscosity:
+    alpha: float = 0.02
+    beta: float = 0.0
+
+    def __post_init__(self):
+        if not self.alpha >= 0.0:
+            raise ValueError(f"alpha: must be >= 0, got {self.alpha!r}")
+        if not self.beta >= 0.0:
+            raise ValueError(f"beta: must be >= 0, got {self.beta!r}")

@@ -1,0 +1,84 @@
+"""Compiled helpers the probes share: Shepard interpolation at points, fluid neighbour counts.
+
+Shepard-normalised SPH interpolation (Shepard 1968; Monaghan 2005, section 2.3):
+  A(x) = sum_j A_j W(x - x_j) V_j / sum_j W(x - x_j) V_j,  V_j = m_j / rho_j,
+over fluid particles only.
+"""
+import numpy as np
+from numba import njit, prange
+
+from ..neighbours.cell_list import cell_indices, offsets, row_range
+
+
+@njit(cache=True, parallel=True)
+def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, f, inv_h, r2max, out, wsum):
+    ry, rz = offsets(dim)
+    for k in prange(points.shape[0]):
+        c = pcells[k]
+        num = 0.0
+        den = 0.0
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                for j in range(j0, j1):
+                    if kind[j] != 0:
+                        continue
+                    r2 = 0.0
+                    for d in range(3):
+                        t = points[k, d] - x[j, d]
+                        r2 += t * t
+                    if r2 < r2max:
+                        w = f(r2**0.5 * inv_h) * mass[j] / rho[j]
+                        num += w * field[j]
+                        den += w
+        out[k] = num / den if den > 0.0 else np.nan
+        wsum[k] = den
+
+
+def shepard(system, points: np.ndarray, field: np.ndarray):
+    """Shepard interpolation of `field` (per sorted particle) at `points` (n, 3) over fluid
+    particles; returns (values, kernel sums). NaN where no fluid particle is in reach."""
+    ps, cl, sch = system.particles, system.cell_list, system.scheme
+    g = cl.grid
+    pcells = np.empty(points.shape[0], dtype=np.int64)
+    cell_indices(points, g.lower, 1.0 / g.cell_size, np.array(g.shape, dtype=np.int64), g.dim, pcells)
+    out = np.empty(points.shape[0])
+    wsum = np.empty(points.shape[0])
+    f, _ = sch.kernel.shape(g.dim)
+    cells, start, nx, ny, dim = cl.args
+    _shepard(points, pcells, ps.x, field, ps.mass, ps.rho, ps.kind, start, nx, ny, dim, f,
+             1.0 / sch.h, sch.radius**2, out, wsum)
+    return out, wsum * sch.kernel.sigma_d(dim) / sch.h**dim
+
+
+@njit(cache=True, parallel=True)
+def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, r2max, counts):
+    ry, rz = offsets(dim)
+    for i in prange(x.shape[0]):
+        if kind[i] != 0:
+            counts[i] = 0
+            continue
+        c = cells[i]
+        k = 0
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                for j in range(j0, j1):
+                    if j == i or kind[j] != 0:
+                        continue
+                    r2 = 0.0
+                    for d in range(3):
+                        t = x[i, d] - x[j, d]
+                        r2 += t * t
+                    if r2 < r2max:
+                        k += 1
+        counts[i] = k
+
+
+def fluid_neighbour_counts(system) -> np.ndarray:
+    """Number of fluid neighbours within the kernel support of every (sorted) particle."""
+    ps, cl = system.particles, system.cell_list
+    counts = np.empty(ps.n, dtype=np.int64)
+    cells, start, nx, ny, dim = cl.args
+    _fluid_neighbours(ps.x, ps.kind, cells, start, nx, ny, dim, system.scheme.radius**2, counts)
+    return counts

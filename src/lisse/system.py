@@ -1,0 +1,159 @@
+"""The System: particles, the scheme, the wall model and the neighbour search of one case.
+
+It is what the integrator advances: `rates(t)` sorts the particles by cell and returns their
+rates of change, `constrain(t)` applies the wall model, `begin_step()` takes out particles that
+left the domain. It knows the case's geometry (for counting escapes and wall crossings) but no
+time-stepping.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .boundaries import DynamicBoundary
+from .case import Case
+from .geometry import lattice
+from .kernels import get_kernel
+from .neighbours import CellList, Grid
+from .particles import FLUID, WALL, ParticleSet
+from .physics.density import Continuity, Summation
+from .physics.diffusion import DeltaSPH
+from .physics.eos import Tait
+from .physics.viscosity import ArtificialViscosity
+from .schemes.wcsph import WCSPH
+
+
+def _vec3(v, dim):
+    out = np.zeros(3)
+    out[:dim] = v
+    return out
+
+
+class System:
+    def __init__(self, case: Case):
+        self.case = case
+        self.dim = dim = case.dim
+        self.dp = dp = case.dp
+        kernel = get_kernel(case.kernel)
+        eos = Tait(case.rho0, case.sound_speed)
+        self.scheme = WCSPH(
+            kernel=kernel, h=case.h, eos=eos, dim=dim, gravity=_vec3(case.gravity, dim),
+            viscosity=ArtificialViscosity(case.alpha),
+            diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
+            density=Summation() if case.density == "summation" else Continuity(),
+        )
+        self.boundary = DynamicBoundary()
+        self.layers = self.boundary.layers(self.scheme.radius, dp)
+        self.particles = self._make_particles()
+        self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
+        self.n_wall = int(np.sum(self.particles.kind == WALL))
+        lo, hi = self._domain()
+        self.domain = (lo, hi)
+        self.cell_list = CellList(Grid.covering(lo, hi, self.scheme.radius, dim))
+        self.bulk_neighbours = self._bulk_neighbours()
+        self.n_escaped = 0
+        self.escaped_ids: list[int] = []
+        self.crossed_ids: set[int] = set()
+        self.total_mass0 = float(self.particles.mass.sum())
+
+    # -- construction -----------------------------------------------------------------------
+    def _make_particles(self) -> ParticleSet:
+        case, dim, dp = self.case, self.dim, self.dp
+        eos = self.scheme.eos
+        g = case.g_norm
+        xs, vs, rhos, kinds = [], [], [], []
+        blocks = []
+        for b in case.fluids:
+            pts = b.shape.fill(dp)
+            if len(pts) == 0:
+                from .case import CaseError
+                raise CaseError(f"fluids: block {b.shape} holds no particle at dp = {dp}")
+            vel = np.zeros((len(pts), dim))
+            if b.velocity:
+                vel[:] = b.velocity
+            top = b.shape.hi[-1]
+            rho = eos.density(case.rho0 * g * (top - pts[:, -1])) if b.hydrostatic else np.full(len(pts), case.rho0)
+            xs.append(pts); vs.append(vel); rhos.append(rho); kinds.append(np.full(len(pts), FLUID))
+            if b.hydrostatic:
+                blocks.append(b.shape)
+        for w in case.walls:
+            pts = w.fill(dp, self.layers)
+            rho = np.full(len(pts), case.rho0)
+            # Walls beside or below a still block start with the block's hydrostatic pressure.
+            reach = self.scheme.radius
+            for shape in blocks:
+                top = shape.hi[-1]
+                near = pts[:, -1] < top
+                for d in range(dim - 1):
+                    near &= (pts[:, d] > shape.lo[d] - reach) & (pts[:, d] < shape.hi[d] + reach)
+                rho[near] = eos.density(case.rho0 * g * (top - pts[near, -1]))
+            xs.append(pts); vs.append(np.zeros((len(pts), dim))); rhos.append(rho)
+            kinds.append(np.full(len(pts), WALL))
+        x = np.concatenate(xs)
+        n = len(x)
+        mass = np.full(n, case.rho0 * dp**dim)
+        return ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), mass, np.concatenate(kinds))
+
+    def _domain(self):
+        dim = self.dim
+        if self.case.walls:
+            bounds = [w.outer_bounds(self.dp, self.layers) for w in self.case.walls]
+            lo = np.min([b[0] for b in bounds], axis=0)
+            hi = np.max([b[1] for b in bounds], axis=0)
+        else:
+            x = self.particles.x[:, :dim]
+            pad = 2 * self.scheme.radius
+            lo, hi = x.min(axis=0) - pad, x.max(axis=0) + pad
+        return np.asarray(lo, float), np.asarray(hi, float)
+
+    def _bulk_neighbours(self) -> int:
+        """Fluid neighbours of a particle in the bulk of a regular lattice (self excluded)."""
+        r = self.scheme.radius
+        k = int(np.ceil(r / self.dp)) + 1
+        pts = lattice([-k * self.dp] * self.dim, [k * self.dp] * self.dim, self.dp)
+        centre = pts[np.argmin(np.sum(pts**2, axis=1))]
+        d2 = np.sum((pts - centre) ** 2, axis=1)
+        return int(np.sum(d2 < r * r) - 1)
+
+    # -- what the integrator calls ------------------------------------------------------------
+    def rates(self, t: float):
+        order = self.cell_list.build(self.particles.x)
+        self.particles.reorder(order)
+        return self.scheme.rates(self.particles, self.cell_list)
+
+    def constrain(self, t: float) -> None:
+        self.boundary.constrain(self.particles, self.case.rho0, t)
+
+    def time_step_limits(self):
+        return self.scheme.time_step_limits()
+
+    # -- between steps ------------------------------------------------------------------------
+    def begin_step(self) -> None:
+        """Take out fluid particles that left the domain; note those that crossed a wall."""
+        ps = self.particles
+        x = ps.x[:, : self.dim]
+        lo, hi = self.domain
+        out = np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)
+        if out.any():
+            self.escaped_ids.extend(int(i) for i in ps.id[out])
+            self.n_escaped += int(out.sum())
+            ps.keep(~out)
+
+    def note_wall_crossings(self) -> None:
+        ps = self.particles
+        fluid = ps.kind == FLUID
+        for w in self.case.walls:
+            hit = fluid & w.penetrated(ps.x, self.dp)
+            if hit.any():
+                self.crossed_ids.update(int(i) for i in ps.id[hit])
+
+    def refresh(self) -> None:
+        """Sort by cell and update pressures from densities, for probes and output."""
+        order = self.cell_list.build(self.particles.x)
+        self.particles.reorder(order)
+        n = self.particles.n
+        self.scheme._buffers(n)
+        self.scheme.eos.state(self.particles.rho, self.scheme.p, self.scheme.c)
+
+    @property
+    def n_fluid(self) -> int:
+        return int(np.sum(self.particles.kind == FLUID))
