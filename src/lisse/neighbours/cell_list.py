@@ -1,15 +1,17 @@
 """Uniform-grid cell-linked list, the production neighbour search (Monaghan & Lattanzio 1985;
 Dominguez et al. 2011 for the sorted-cell form used by DualSPHysics).
 
-Space is cut into cubic cells of side >= the kernel support radius, so every neighbour of a
-particle lies in its own cell or one of the adjacent cells (3, 9 or 27 cells in 1D, 2D, 3D).
-Particles are counting-sorted by cell index (x fastest, then y, then z), and the particle arrays
-are reordered in that order, so the particles of three cells adjacent along x are one
-contiguous range of memory: a 2D search reads 3 ranges, a 3D search 9.
+Space is cut into cubic cells of side radius / reach (reach = 2 by default: half the kernel
+support), so every neighbour of a particle lies within `reach` cells of its own along each
+axis (5, 25 or 125 cells in 1D, 2D, 3D; half-size cells cut the candidates a 2D search tests
+from 9 x 9 to 7.5 x 7.5 spacings squared). Particles are counting-sorted by cell index
+(x fastest, then y, then z), and the particle arrays are reordered in that order, so the
+particles of the 2 reach + 1 cells adjacent along x are one contiguous range of memory: a 2D
+search reads 5 ranges, a 3D search 25.
 
 The grid always has three axes; unused axes (y, z in 1D, z in 2D) have one cell, so a single
 compiled code path serves every dimension. Each used axis has one empty padding cell on each
-side, so the neighbour ranges never need bounds checks. Positions outside the grid are clamped
+side (`reach` cells deep), so the neighbour ranges never need bounds checks. Positions outside the grid are clamped
 into the outermost real cell (they are removed as escaped before the next search).
 """
 from __future__ import annotations
@@ -29,17 +31,19 @@ class Grid:
     cell_size: float
     shape: tuple[int, int, int]
     dim: int
+    reach: int = 2  # cells per support radius
 
     @classmethod
-    def covering(cls, lower, upper, radius: float, dim: int) -> "Grid":
-        """The smallest grid of cells of side `radius` covering the box [lower, upper]."""
+    def covering(cls, lower, upper, radius: float, dim: int, reach: int = 2) -> "Grid":
+        """The smallest grid of cells of side radius / reach covering the box [lower, upper]."""
         lo = np.zeros(3)
         lo[:dim] = np.asarray(lower, dtype=float)[:dim]
         shape = [1, 1, 1]
+        cs = radius / reach
         for d in range(dim):
             span = float(upper[d]) - float(lower[d])
-            shape[d] = max(1, int(math.ceil(span / radius))) + 2
-        return cls(lo, float(radius), tuple(shape), dim)
+            shape[d] = max(1, int(math.ceil(span / cs))) + 2 * reach
+        return cls(lo, float(cs), tuple(shape), dim, reach)
 
     @property
     def n_cells(self) -> int:
@@ -47,9 +51,8 @@ class Grid:
 
 
 @njit(cache=True, parallel=True)
-def cell_indices(x, lower, inv_cs, shape, dim, out):
+def cell_indices(x, lower, inv_cs, shape, dim, reach, out):
     """Cell index of every particle into `out` (clamped to the real cells of the grid)."""
-    nx, ny, nz = shape[0], shape[1], shape[2]
     for i in prange(x.shape[0]):
         c = 0
         stride = 1
@@ -57,11 +60,11 @@ def cell_indices(x, lower, inv_cs, shape, dim, out):
             n = shape[d]
             k = 0
             if d < dim:
-                k = int(math.floor((x[i, d] - lower[d]) * inv_cs)) + 1
-                if k < 1:
-                    k = 1
-                elif k > n - 2:
-                    k = n - 2
+                k = int(math.floor((x[i, d] - lower[d]) * inv_cs)) + reach
+                if k < reach:
+                    k = reach
+                elif k > n - 1 - reach:
+                    k = n - 1 - reach
             c += k * stride
             stride *= n
         out[i] = c
@@ -84,17 +87,17 @@ def counting_sort(cells, n_cells, order, start):
 
 
 @njit(cache=True, inline="always")
-def row_range(c, dy, dz, nx, ny, start):
-    """The contiguous particle range of the three cells (ix-1..ix+1, iy+dy, iz+dz) around cell c."""
-    c0 = c - 1 + nx * (dy + ny * dz)
-    return start[c0], start[c0 + 3]
+def row_range(c, dy, dz, nx, ny, start, reach):
+    """The contiguous particle range of the cells (ix-reach..ix+reach, iy+dy, iz+dz) around c."""
+    c0 = c - reach + nx * (dy + ny * dz)
+    return start[c0], start[c0 + 2 * reach + 1]
 
 
 @njit(cache=True, inline="always")
-def offsets(dim):
-    """How far the search reaches along y and z: 1 for a used axis, 0 for an unused one."""
-    ry = 1 if dim >= 2 else 0
-    rz = 1 if dim >= 3 else 0
+def offsets(dim, reach):
+    """How far the search reaches along y and z: `reach` for a used axis, 0 for an unused one."""
+    ry = reach if dim >= 2 else 0
+    rz = reach if dim >= 3 else 0
     return ry, rz
 
 
@@ -118,7 +121,8 @@ class CellList:
         if self.cells.shape[0] != n:
             self.cells = np.empty(n, dtype=np.int64)
             self._order = np.empty(n, dtype=np.int64)
-        cell_indices(x, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.cells)
+        cell_indices(x, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.grid.reach,
+                     self.cells)
         counting_sort(self.cells, self.grid.n_cells, self._order, self.start)
         order = self._order
         self.cells = self.cells[order]
@@ -126,19 +130,20 @@ class CellList:
 
     @property
     def args(self):
-        """The arrays and sizes the compiled loops take: (cells, start, nx, ny, dim)."""
-        return self.cells, self.start, self.grid.shape[0], self.grid.shape[1], self.grid.dim
+        """The arrays and sizes the compiled loops take: (cells, start, nx, ny, dim, reach)."""
+        g = self.grid
+        return self.cells, self.start, g.shape[0], g.shape[1], g.dim, g.reach
 
 
 @njit(cache=True, parallel=True)
-def _count_pairs(x, cells, start, nx, ny, dim, r2max, counts):
-    ry, rz = offsets(dim)
+def _count_pairs(x, cells, start, nx, ny, dim, reach, r2max, counts):
+    ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         c = cells[i]
         k = 0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     if j == i:
                         continue
@@ -152,14 +157,14 @@ def _count_pairs(x, cells, start, nx, ny, dim, r2max, counts):
 
 
 @njit(cache=True)
-def _list_pairs(x, cells, start, nx, ny, dim, r2max, offs, nbrs):
-    ry, rz = offsets(dim)
+def _list_pairs(x, cells, start, nx, ny, dim, reach, r2max, offs, nbrs):
+    ry, rz = offsets(dim, reach)
     for i in range(x.shape[0]):
         c = cells[i]
         k = offs[i]
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     if j == i:
                         continue
@@ -177,10 +182,10 @@ def neighbour_lists(cl: CellList, x_sorted: np.ndarray, radius: float):
     CSR arrays (offsets, indices); a building block for probes, checks and tests."""
     n = x_sorted.shape[0]
     counts = np.zeros(n, dtype=np.int64)
-    cells, start, nx, ny, dim = cl.args
-    _count_pairs(x_sorted, cells, start, nx, ny, dim, radius * radius, counts)
+    cells, start, nx, ny, dim, reach = cl.args
+    _count_pairs(x_sorted, cells, start, nx, ny, dim, reach, radius * radius, counts)
     offs = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(counts, out=offs[1:])
     nbrs = np.empty(offs[-1], dtype=np.int64)
-    _list_pairs(x_sorted, cells, start, nx, ny, dim, radius * radius, offs, nbrs)
+    _list_pairs(x_sorted, cells, start, nx, ny, dim, reach, radius * radius, offs, nbrs)
     return offs, nbrs

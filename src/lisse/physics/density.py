@@ -26,9 +26,9 @@ class Summation:
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def summation_density(x, mass, kind, cells, start, nx, ny, dim, f, fac_w, inv_h, r2max, rho):
+def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, f, fac_w, inv_h, r2max, rho):
     """rho_i = sum_j m_j W_ij for fluid particles (kind 0); wall densities are left as they are."""
-    ry, rz = offsets(dim)
+    ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         if kind[i] != 0:
             continue
@@ -36,7 +36,7 @@ def summation_density(x, mass, kind, cells, start, nx, ny, dim, f, fac_w, inv_h,
         s = 0.0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     r2 = 0.0
                     for d in range(3):

@@ -17,6 +17,13 @@ from numba import njit, prange
 def tait_state(rho, rho0, b, gamma, c0, p, c):
     """Pressure p and sound speed c of every particle from its density (Tait)."""
     half = 0.5 * (gamma - 1.0)
+    if gamma == 7.0:  # the usual exponent, without pow: r^7 = (r^3)^2 r, c ~ r^3
+        for i in prange(rho.shape[0]):
+            r = rho[i] / rho0
+            r3 = r * r * r
+            p[i] = b * (r3 * r3 * r - 1.0)
+            c[i] = c0 * r3
+        return
     for i in prange(rho.shape[0]):
         r = rho[i] / rho0
         p[i] = b * (r**gamma - 1.0)

@@ -11,15 +11,15 @@ from ..neighbours.cell_list import cell_indices, offsets, row_range
 
 
 @njit(cache=True, parallel=True)
-def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, f, inv_h, r2max, out, wsum):
-    ry, rz = offsets(dim)
+def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, reach, f, inv_h, r2max, out, wsum):
+    ry, rz = offsets(dim, reach)
     for k in prange(points.shape[0]):
         c = pcells[k]
         num = 0.0
         den = 0.0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     if kind[j] != 0:
                         continue
@@ -41,19 +41,20 @@ def shepard(system, points: np.ndarray, field: np.ndarray):
     ps, cl, sch = system.particles, system.cell_list, system.scheme
     g = cl.grid
     pcells = np.empty(points.shape[0], dtype=np.int64)
-    cell_indices(points, g.lower, 1.0 / g.cell_size, np.array(g.shape, dtype=np.int64), g.dim, pcells)
+    cell_indices(points, g.lower, 1.0 / g.cell_size, np.array(g.shape, dtype=np.int64), g.dim, g.reach,
+                 pcells)
     out = np.empty(points.shape[0])
     wsum = np.empty(points.shape[0])
     f, _ = sch.kernel.shape(g.dim)
-    cells, start, nx, ny, dim = cl.args
-    _shepard(points, pcells, ps.x, field, ps.mass, ps.rho, ps.kind, start, nx, ny, dim, f,
+    cells, start, nx, ny, dim, reach = cl.args
+    _shepard(points, pcells, ps.x, field, ps.mass, ps.rho, ps.kind, start, nx, ny, dim, reach, f,
              1.0 / sch.h, sch.radius**2, out, wsum)
     return out, wsum * sch.kernel.sigma_d(dim) / sch.h**dim
 
 
 @njit(cache=True, parallel=True)
-def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, r2max, counts):
-    ry, rz = offsets(dim)
+def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, reach, r2max, counts):
+    ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         if kind[i] != 0:
             counts[i] = 0
@@ -62,7 +63,7 @@ def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, r2max, counts):
         k = 0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start)
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     if j == i or kind[j] != 0:
                         continue
@@ -79,6 +80,6 @@ def fluid_neighbour_counts(system) -> np.ndarray:
     """Number of fluid neighbours within the kernel support of every (sorted) particle."""
     ps, cl = system.particles, system.cell_list
     counts = np.empty(ps.n, dtype=np.int64)
-    cells, start, nx, ny, dim = cl.args
-    _fluid_neighbours(ps.x, ps.kind, cells, start, nx, ny, dim, system.scheme.radius**2, counts)
+    cells, start, nx, ny, dim, reach = cl.args
+    _fluid_neighbours(ps.x, ps.kind, cells, start, nx, ny, dim, reach, system.scheme.radius**2, counts)
     return counts

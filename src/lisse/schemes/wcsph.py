@@ -35,7 +35,7 @@ _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': N
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim,
+def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
                 df, fac_dw, inv_h, h, r2max,
                 alpha, beta, dhc0, hyd, rho0, g, continuity_fluid,
                 acc, drho, mu_max):
@@ -44,7 +44,7 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim,
     dhc0 = delta h c0 (0 switches diffusion off); hyd = rho0 / c0^2 for the hydrostatic
     correction (0 switches it off); continuity_fluid = False leaves fluid drho to summation.
     """
-    ry, rz = offsets(dim)
+    ry, rz = offsets(dim, reach)
     eta2 = 0.01 * h * h
     gx, gy, gz = g[0], g[1], g[2]
     for i in prange(x.shape[0]):
@@ -63,7 +63,7 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim,
         cell = cells[i]
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(cell, dy, dz, nx, ny, start)
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
                     fluid_j = kind[j] == 0
                     if not fluid_i and not fluid_j:
@@ -151,18 +151,18 @@ class WCSPH:
     def rates(self, ps, cl: CellList):
         """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max."""
         self._buffers(ps.n)
-        cells, start, nx, ny, dim = cl.args
+        cells, start, nx, ny, dim, reach = cl.args
         h = self.h
         inv_h = 1.0 / h
         r2max = self.radius**2
         if isinstance(self.density, Summation):
-            summation_density(ps.x, ps.mass, ps.kind, cells, start, nx, ny, dim, self._f,
+            summation_density(ps.x, ps.mass, ps.kind, cells, start, nx, ny, dim, reach, self._f,
                               self._sigma / h**dim, inv_h, r2max, ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
         d = self.diffusion
         dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
         hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
-        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, ps.kind, self.p, self.c, cells, start, nx, ny, dim,
+        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, ps.kind, self.p, self.c, cells, start, nx, ny, dim, reach,
                     self._df, self._sigma / h ** (dim + 1), inv_h, h, r2max,
                     self.viscosity.alpha, self.viscosity.beta, dhc0, hyd, self.eos.rho0, self.gravity,
                     not isinstance(self.density, Summation),

@@ -1,0 +1,81 @@
+"""The command line: `lisse run NAME`, `lisse cases`.
+
+Bad input gives one line naming the field, the value and what is allowed, and exit code 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import __version__
+from .case import CaseError, parse_override
+from .cases import BUILTIN, builtin_case
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="lisse", description="Smoothed Particle Hydrodynamics for free-surface flows.")
+    p.add_argument("--version", action="version", version=f"lisse {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("run", help="run a built-in case")
+    r.add_argument("case", help="name of a built-in case (see `lisse cases`)")
+    r.add_argument("--out", help="run folder (default: runs/NAME)")
+    r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a case field, e.g. --set dp=0.01 --set t_end=0.5")
+    r.add_argument("--threads", type=int, default=None, help="threads for the compiled loops (default: all cores)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    r.add_argument("--overwrite", action="store_true", help="replace an existing run folder")
+
+    sub.add_parser("cases", help="list the built-in cases")
+    return p
+
+
+def _run(args) -> int:
+    overrides = dict(parse_override(s) for s in args.set)
+    case = builtin_case(args.case, **overrides)
+    out = Path(args.out) if args.out else Path("runs") / case.name
+    if (out / "summary.json").exists() and not args.overwrite:
+        raise CaseError(f"--out: {str(out)!r} already holds a run; pass --overwrite to replace it or choose another folder")
+    from .simulation import Simulation, set_threads
+
+    try:
+        set_threads(args.threads)
+    except ValueError as e:
+        raise CaseError(str(e)) from None
+    sim = Simulation(case)
+    if not args.quiet:
+        s = sim.system
+        print(f"lisse {__version__}: {case.name}: {s.n_fluid0} fluid + {s.n_wall} wall particles, dp = {case.dp:g} m, "
+              f"t_end = {case.t_end:g} s, c0 = {case.sound_speed:.4g} m/s, {sim.threads} threads -> {out}",
+              file=sys.stderr)
+    progress = (not args.quiet) and sys.stderr.isatty()
+    result = sim.run(out, progress=progress)
+    if not args.quiet:
+        s = result.summary
+        print(json.dumps({k: s[k] for k in ("steps", "wall_s", "us_per_particle_step", "n_escaped",
+                                            "n_wall_crossings")}, indent=None), file=sys.stderr)
+    return 0
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "run":
+            return _run(args)
+        if args.command == "cases":
+            for name, mod in BUILTIN.items():
+                print(f"{name:14s} {mod.DESCRIPTION}")
+            return 0
+    except CaseError as e:
+        print(f"lisse: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("lisse: interrupted", file=sys.stderr)
+        return 130
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

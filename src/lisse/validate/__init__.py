@@ -1,0 +1,4 @@
+"""Validation: reference data and the comparisons each case is judged by."""
+from .reference import dam_break_front_error, load_reference
+
+__all__ = ["dam_break_front_error", "load_reference"]
