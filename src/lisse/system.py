@@ -8,6 +8,7 @@ time-stepping.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .boundaries import DynamicBoundary
 from .case import Case
@@ -20,6 +21,20 @@ from .physics.diffusion import DeltaSPH
 from .physics.eos import Tait
 from .physics.viscosity import ArtificialViscosity
 from .schemes.wcsph import WCSPH
+
+
+@njit(cache=True)
+def count_outside(x, kind, lo, hi, dim):
+    """Number of fluid particles outside the box [lo, hi]."""
+    n = 0
+    for i in range(x.shape[0]):
+        if kind[i] != 0:
+            continue
+        for d in range(dim):
+            if x[i, d] < lo[d] or x[i, d] > hi[d]:
+                n += 1
+                break
+    return n
 
 
 def _vec3(v, dim):
@@ -115,9 +130,14 @@ class System:
         return int(np.sum(d2 < r * r) - 1)
 
     # -- what the integrator calls ------------------------------------------------------------
-    def rates(self, t: float):
+    def sort(self) -> None:
+        """Sort the particles by cell (every field alike), so neighbours are close in memory."""
         order = self.cell_list.build(self.particles.x)
-        self.particles.reorder(order)
+        if order is not None:
+            self.particles.reorder(order)
+
+    def rates(self, t: float):
+        self.sort()
         return self.scheme.rates(self.particles, self.cell_list)
 
     def constrain(self, t: float) -> None:
@@ -130,8 +150,10 @@ class System:
     def begin_step(self) -> None:
         """Take out fluid particles that left the domain; note those that crossed a wall."""
         ps = self.particles
-        x = ps.x[:, : self.dim]
         lo, hi = self.domain
+        if count_outside(ps.x, ps.kind, lo, hi, self.dim) == 0:
+            return
+        x = ps.x[:, : self.dim]
         out = np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)
         if out.any():
             self.escaped_ids.extend(int(i) for i in ps.id[out])
@@ -148,8 +170,7 @@ class System:
 
     def refresh(self) -> None:
         """Sort by cell and update pressures from densities, for probes and output."""
-        order = self.cell_list.build(self.particles.x)
-        self.particles.reorder(order)
+        self.sort()
         n = self.particles.n
         self.scheme._buffers(n)
         self.scheme.eos.state(self.particles.rho, self.scheme.p, self.scheme.c)

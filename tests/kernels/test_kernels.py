@@ -66,3 +66,15 @@ def test_cubic_normalisation_as_published():
 def test_unknown_kernel_names_the_allowed_ones():
     with pytest.raises(ValueError, match="wendland_c2"):
         get_kernel("wendland")
+
+
+@pytest.mark.parametrize("code", range(9))
+def test_gradient_factor_is_derivative_over_q(code):
+    """The compiled loops use f'(q)/q; it must equal f'(q) / q, and stay finite at q = 0."""
+    from lisse.kernels.dispatch import SHAPES
+
+    _, df, dfq = SHAPES[code]
+    for q in np.linspace(1e-3, 3.2, 200):
+        assert dfq(q) * q == pytest.approx(df(q), rel=1e-9, abs=1e-12)
+    if code != 2:  # the quadratic kernel's slope does not vanish at 0
+        assert np.isfinite(dfq(0.0)) and dfq(0.0) == pytest.approx(dfq(1e-4), rel=1e-3)

@@ -10,6 +10,8 @@ def cell_pairs(x, radius, dim, lo, hi, reach):
     x3[:, :dim] = x
     cl = CellList(Grid.covering(lo, hi, radius, dim, reach))
     order = cl.build(x3)
+    if order is None:  # already sorted
+        order = np.arange(len(x3))
     xs = x3[order]
     offs, nbrs = neighbour_lists(cl, xs, radius)
     pairs = set()
@@ -51,6 +53,7 @@ def test_sort_is_stable_and_complete():
     x[:, :2] = rng.random((500, 2))
     cl = CellList(Grid.covering([0, 0], [1, 1], 0.1, 2))
     order = cl.build(x)
+    assert order is not None
     assert sorted(order.tolist()) == list(range(500))
     assert np.all(np.diff(cl.cells) >= 0)
     for c in np.unique(cl.cells):  # within a cell, the original order is kept

@@ -33,7 +33,7 @@ class Tank:
         inside = np.all((pts > lo) & (pts < hi), axis=1)
         return pts[~inside]
 
-    def outer_bounds(self, dp: float, layers: int, headroom: float = 0.5):
+    def outer_bounds(self, dp: float, layers: int, headroom: float = 2.0):
         """The domain: the walls' outer box, with the open top raised by `headroom` x height."""
         lo = np.asarray(self.lo, dtype=float) - layers * dp
         hi = np.asarray(self.hi, dtype=float) + layers * dp

@@ -1,8 +1,9 @@
-"""Time integrators (symplectic, Verlet) and the adaptive time step."""
+"""Time integrators (symplectic, leapfrog, Verlet) and the adaptive time step."""
+from .leapfrog import Leapfrog
 from .symplectic import Symplectic
 from .timestep import AdaptiveTimeStep
 from .verlet import Verlet
 
-INTEGRATORS = {"symplectic": Symplectic, "verlet": Verlet}
+INTEGRATORS = {"symplectic": Symplectic, "leapfrog": Leapfrog, "verlet": Verlet}
 
-__all__ = ["AdaptiveTimeStep", "INTEGRATORS", "Symplectic", "Verlet"]
+__all__ = ["AdaptiveTimeStep", "INTEGRATORS", "Leapfrog", "Symplectic", "Verlet"]

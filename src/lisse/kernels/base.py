@@ -44,6 +44,17 @@ class Kernel:
             return self.f_1d, self.df_1d
         return self.f, self.df
 
+    def code(self, dim: int) -> int:
+        """The internal number the compiled loops specialise on (see dispatch.py)."""
+        from .dispatch import code_of
+
+        return code_of(self.shape(dim)[0])
+
+    def tag(self, dim: int) -> tuple:
+        """What the compiled loops take to specialise on this kernel: a tuple of length code + 1
+        (its length is a compile-time constant; see dispatch.py)."""
+        return (0,) * (self.code(dim) + 1)
+
     def radius(self, h: float) -> float:
         """The support radius in metres for smoothing length h."""
         return self.support * h

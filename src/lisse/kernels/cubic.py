@@ -30,5 +30,16 @@ def df(q):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def dfq(q):
+    """f'(q) / q, finite at q = 0."""
+    if q < 1.0:
+        return -2.0 + 1.5 * q
+    if q < 2.0:
+        t = 2.0 - q
+        return -0.5 * t * t / q
+    return 0.0
+
+
 CUBIC = Kernel("cubic", 2.0, f, df, (1.0, 15.0 / (7.0 * math.pi), 3.0 / (2.0 * math.pi)),
                "Monaghan & Lattanzio 1985; Liu & Liu 2003 eq. (3.6)")

@@ -26,6 +26,14 @@ def df(q):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def dfq(q):
+    """f'(q) / q."""
+    if q < 3.0:
+        return -2.0 * math.exp(-q * q)
+    return 0.0
+
+
 _E9 = math.exp(-9.0)
 GAUSSIAN = Kernel(
     "gaussian", 3.0, f, df,

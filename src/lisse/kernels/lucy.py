@@ -29,5 +29,14 @@ def df(q):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def dfq(q):
+    """f'(q) / q = -3 (1 - q/2)^2."""
+    if q < 2.0:
+        t = 1.0 - 0.5 * q
+        return -3.0 * t * t
+    return 0.0
+
+
 LUCY = Kernel("lucy", 2.0, f, df, (5.0 / 8.0, 5.0 / (4.0 * math.pi), 105.0 / (128.0 * math.pi)),
               "Lucy 1977, support radius 2h")

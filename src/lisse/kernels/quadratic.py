@@ -25,5 +25,13 @@ def df(q):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def dfq(q):
+    """f'(q) / q; this kernel's slope does not vanish at q = 0, so q is kept away from 0."""
+    if q < 2.0:
+        return (0.375 * q - 0.75) / max(q, 1e-12)
+    return 0.0
+
+
 QUADRATIC = Kernel("quadratic", 2.0, f, df, (1.0, 2.0 / math.pi, 5.0 / (4.0 * math.pi)),
                    "Johnson, Stryk & Beissel 1996; Liu & Liu 2003 eq. (3.9)")

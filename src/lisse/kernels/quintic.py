@@ -41,5 +41,13 @@ def df(q):
     return r
 
 
+@njit(cache=True, inline="always")
+def dfq(q):
+    """f'(q) / q (finite at 0: f'(q) ~ -q f''(0) near 0)."""
+    if q < 1e-6:
+        return 20.0 * 27.0 - 120.0 * 8.0 + 300.0  # f''(0) = 20*3^3 - 120*2^3 + 300 = -120
+    return df(q) / q
+
+
 QUINTIC = Kernel("quintic", 3.0, f, df, (1.0 / 120.0, 7.0 / (478.0 * math.pi), 1.0 / (120.0 * math.pi)),
                  "Morris, Fox & Zhu 1997 eq. (18); Liu & Liu 2003 eq. (3.11)")

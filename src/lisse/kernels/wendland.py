@@ -91,6 +91,45 @@ def c4_df_1d(q):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def c2_dfq(q):
+    """f'(q) / q = -5 (1 - q/2)^3."""
+    if q < 2.0:
+        t = 1.0 - 0.5 * q
+        return -5.0 * t * t * t
+    return 0.0
+
+
+@njit(cache=True, inline="always")
+def c2_dfq_1d(q):
+    """f'(q) / q = -3 (1 - q/2)^2."""
+    if q < 2.0:
+        t = 1.0 - 0.5 * q
+        return -3.0 * t * t
+    return 0.0
+
+
+@njit(cache=True, inline="always")
+def c4_dfq(q):
+    """f'(q) / q = -14/3 (1 - q/2)^5 (5 q/2 + 1)."""
+    if q < 2.0:
+        s = 0.5 * q
+        t = 1.0 - s
+        return -14.0 / 3.0 * t * t * t * t * t * (5.0 * s + 1.0)
+    return 0.0
+
+
+@njit(cache=True, inline="always")
+def c4_dfq_1d(q):
+    """f'(q) / q = -3.5 (1 - q/2)^4 (2 q + 1)."""
+    if q < 2.0:
+        s = 0.5 * q
+        t = 1.0 - s
+        t2 = t * t
+        return -3.5 * t2 * t2 * (4.0 * s + 1.0)
+    return 0.0
+
+
 WENDLAND_C2 = Kernel("wendland_c2", 2.0, c2_f, c2_df, (5.0 / 8.0, 7.0 / (4.0 * math.pi), 21.0 / (16.0 * math.pi)),
                      "Wendland 1995; Dehnen & Aly 2012 table 1", c2_f_1d, c2_df_1d)
 WENDLAND_C4 = Kernel("wendland_c4", 2.0, c4_f, c4_df, (3.0 / 4.0, 9.0 / (4.0 * math.pi), 495.0 / (256.0 * math.pi)),

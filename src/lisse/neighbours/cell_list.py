@@ -86,6 +86,14 @@ def counting_sort(cells, n_cells, order, start):
         fill[c] += 1
 
 
+@njit(cache=True)
+def is_identity(order):
+    for k in range(order.shape[0]):
+        if order[k] != k:
+            return False
+    return True
+
+
 @njit(cache=True, inline="always")
 def row_range(c, dy, dz, nx, ny, start, reach):
     """The contiguous particle range of the cells (ix-reach..ix+reach, iy+dy, iz+dz) around c."""
@@ -116,7 +124,8 @@ class CellList:
         self.cells = np.zeros(0, dtype=np.int64)
         self._order = np.zeros(0, dtype=np.int64)
 
-    def build(self, x: np.ndarray) -> np.ndarray:
+    def build(self, x: np.ndarray) -> np.ndarray | None:
+        """Sort by cell; returns the permutation to apply, or None if the order is unchanged."""
         n = x.shape[0]
         if self.cells.shape[0] != n:
             self.cells = np.empty(n, dtype=np.int64)
@@ -125,6 +134,8 @@ class CellList:
                      self.cells)
         counting_sort(self.cells, self.grid.n_cells, self._order, self.start)
         order = self._order
+        if is_identity(order):
+            return None
         self.cells = self.cells[order]
         return order
 

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 from numba import njit, prange
 
+from ..kernels.dispatch import shape_f
+
 from ..neighbours.cell_list import offsets, row_range
 
 
@@ -26,8 +28,9 @@ class Summation:
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, f, fac_w, inv_h, r2max, rho):
+def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac_w, inv_h, r2max, rho):
     """rho_i = sum_j m_j W_ij for fluid particles (kind 0); wall densities are left as they are."""
+    kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         if kind[i] != 0:
@@ -43,5 +46,5 @@ def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, f, fac_w,
                         t = x[i, d] - x[j, d]
                         r2 += t * t
                     if r2 < r2max:
-                        s += mass[j] * f(r2**0.5 * inv_h)
+                        s += mass[j] * shape_f(kcode, r2**0.5 * inv_h)
         rho[i] = s * fac_w

@@ -7,11 +7,14 @@ over fluid particles only.
 import numpy as np
 from numba import njit, prange
 
+from ..kernels.dispatch import shape_f
+
 from ..neighbours.cell_list import cell_indices, offsets, row_range
 
 
 @njit(cache=True, parallel=True)
-def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, reach, f, inv_h, r2max, out, wsum):
+def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, reach, ktag, inv_h, r2max, out, wsum):
+    kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
     for k in prange(points.shape[0]):
         c = pcells[k]
@@ -28,7 +31,7 @@ def _shepard(points, pcells, x, field, mass, rho, kind, start, nx, ny, dim, reac
                         t = points[k, d] - x[j, d]
                         r2 += t * t
                     if r2 < r2max:
-                        w = f(r2**0.5 * inv_h) * mass[j] / rho[j]
+                        w = shape_f(kcode, r2**0.5 * inv_h) * mass[j] / rho[j]
                         num += w * field[j]
                         den += w
         out[k] = num / den if den > 0.0 else np.nan
@@ -45,9 +48,8 @@ def shepard(system, points: np.ndarray, field: np.ndarray):
                  pcells)
     out = np.empty(points.shape[0])
     wsum = np.empty(points.shape[0])
-    f, _ = sch.kernel.shape(g.dim)
     cells, start, nx, ny, dim, reach = cl.args
-    _shepard(points, pcells, ps.x, field, ps.mass, ps.rho, ps.kind, start, nx, ny, dim, reach, f,
+    _shepard(points, pcells, ps.x, field, ps.mass, ps.rho, ps.kind, start, nx, ny, dim, reach, sch.kernel.tag(dim),
              1.0 / sch.h, sch.radius**2, out, wsum)
     return out, wsum * sch.kernel.sigma_d(dim) / sch.h**dim
 

@@ -1,15 +1,17 @@
 """Wall pressure gauge: the pressure a gauge mounted flush in a wall would read.
 
-A kernel centred on the wall surface is cut in half by the wall, and the fluid keeps a gap of
-order dp from dynamic boundary particles, so interpolating there is biased. The gauge instead
-interpolates the fluid pressure (Shepard-normalised, fluid particles only) at two points on the
-wall normal, at distances d1 = support + dp/2 and d2 = 2 d1 from the wall surface, where the
-kernel lies whole in the fluid, and extrapolates linearly to the wall:
-  p_wall = p(d1) - d1 (p(d2) - p(d1)) / (d2 - d1) = 2 p(d1) - p(d2).
-This is exact for a hydrostatic (linear) pressure field and assumes nothing about rho0 or g.
-A point counts as in the fluid where sum_j W_j V_j > 0.9 (1 in the bulk, 1/2 at a free
-surface). If the far point is out of the fluid (shallow water), the gauge reads p(d1) + rho0 |g| d1 instead
-and says so in its `mode`. Units: Pa.
+A kernel centred on the wall surface is cut in half by the wall, and fluid keeps a gap of order
+dp from dynamic boundary particles, so interpolating the pressure at the wall is biased. The
+gauge instead reads what a real flush-mounted gauge reads, a load: the normal force of the fluid
+on the wall particles behind a face of width about `width` (default 4h, the kernel's diameter)
+centred at `at`, divided by the face's area:
+
+  p = -(sum_i F_i . n) / (n_face dp^(dim - 1)),
+
+F_i the force of the fluid on wall particle i (probes/wall_force.py), n the wall's unit normal
+into the fluid, over the wall particles of every layer whose centre lies within width/2 of `at`
+along the wall; n_face of them are in the first layer, each standing for dp^(dim-1) of wall. This reads rho0 g H in a still tank whatever gap the fluid keeps from the wall.
+Units: Pa.
 """
 from __future__ import annotations
 
@@ -18,33 +20,35 @@ from dataclasses import dataclass
 import numpy as np
 
 from .base import Probe
-from .interpolation import shepard
+from .wall_force import wall_forces
 
 
 @dataclass
 class WallPressure(Probe):
     name: str
     at: tuple  # a point on the wall surface [m]
-    normal: tuple  # unit normal pointing into the fluid
+    normal: tuple  # unit normal of the wall, pointing into the fluid
+    width: float | None = None  # gauge face width [m]; default 4 h
     unit: str = "Pa"
 
     def sample(self, system) -> float:
-        sch = system.scheme
+        dim = system.dim
         n = np.zeros(3)
-        n[: len(self.normal)] = self.normal
+        n[:dim] = self.normal[:dim]
         n /= np.linalg.norm(n)
         x0 = np.zeros(3)
-        x0[: len(self.at)] = self.at
-        d1 = sch.radius + 0.5 * system.dp
-        pts = np.stack([x0 + d1 * n, x0 + 2 * d1 * n])
-        vals, wsum = shepard(system, pts, sch.p)
-        # A point lies in the fluid when the kernel sum sum_j W_j V_j (1 in the bulk) is > 0.9.
-        full = wsum > 0.9
-        if full[0] and full[1]:
-            self.mode = "linear"
-            return float(2.0 * vals[0] - vals[1])
-        if full[0]:
-            self.mode = "hydrostatic"
-            return float(vals[0] + sch.eos.rho0 * np.linalg.norm(sch.gravity) * d1)
-        self.mode = "dry"
-        return 0.0
+        x0[:dim] = self.at[:dim]
+        width = self.width or 4.0 * system.scheme.h
+        ps = system.particles
+        rel = ps.x - x0
+        normal_dist = rel @ n
+        tangential = rel - np.outer(normal_dist, n)
+        behind = (ps.kind != 0) & (normal_dist < 0) & (normal_dist > -system.scheme.radius - system.dp)
+        face = behind if dim == 1 else behind & np.all(np.abs(tangential) < 0.5 * width, axis=1)
+        sel = np.nonzero(face)[0]
+        n_face = int(np.sum(face & (normal_dist > -system.dp)))
+        if n_face == 0:
+            return float("nan")
+        size = n_face * system.dp ** (dim - 1)
+        force = wall_forces(system, sel).sum(axis=0)
+        return float(-(force @ n) / size)

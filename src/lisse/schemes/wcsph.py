@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit, prange
 
 from ..kernels import Kernel
+from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import CellList, offsets, row_range
 from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
@@ -34,16 +35,26 @@ from ..physics.viscosity import ArtificialViscosity
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
 
 
+@njit(cache=True, parallel=True)
+def particle_terms(p, rho, mass, pr, vol):
+    """Per-particle factors of the pair terms: p / rho^2 [Pa m^6/kg^2] and volume m / rho [m^d]."""
+    for i in prange(p.shape[0]):
+        pr[i] = p[i] / (rho[i] * rho[i])
+        vol[i] = mass[i] / rho[i]
+
+
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
-                df, fac_dw, inv_h, h, r2max,
+def wcsph_rates(x, v, rho, mass, vol, kind, pr, c, cells, start, nx, ny, dim, reach,
+                ktag, fac_g, inv_h, h, r2max,
                 alpha, beta, dhc0, hyd, rho0, g, continuity_fluid,
                 acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring).
 
-    dhc0 = delta h c0 (0 switches diffusion off); hyd = rho0 / c0^2 for the hydrostatic
+    fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij; pr = p / rho^2,
+    vol = m / rho (see particle_terms). dhc0 = delta h c0 (0 switches diffusion off); hyd = rho0 / c0^2 for the hydrostatic
     correction (0 switches it off); continuity_fluid = False leaves fluid drho to summation.
     """
+    kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
     eta2 = 0.01 * h * h
     gx, gy, gz = g[0], g[1], g[2]
@@ -51,7 +62,7 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
         rhoi = rho[i]
-        pri = p[i] / (rhoi * rhoi)
+        pri = pr[i]
         ci = c[i]
         fluid_i = kind[i] == 0
         a0 = 0.0
@@ -74,8 +85,7 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
                     rr = r0 * r0 + r1 * r1 + r2_ * r2_
                     if rr >= r2max or rr < 1e-24 * r2max:
                         continue
-                    r = rr**0.5
-                    fij = fac_dw * df(r * inv_h) / r  # (dW/dr) / r  [1/m^(d+2)], negative
+                    fij = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
                     w0 = vi0 - v[j, 0]
                     w1 = vi1 - v[j, 1]
                     w2 = vi2 - v[j, 2]
@@ -90,9 +100,8 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
                     if fluid_i:
                         if fluid_j and dhc0 > 0.0:
                             drh = rhoj - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
-                            dd -= 2.0 * drh * fij * mj / rhoj
-                        prj = p[j] / (rhoj * rhoj)
-                        pij = pri + prj
+                            dd -= 2.0 * drh * fij * vol[j]
+                        pij = pri + pr[j]
                         if vr < 0.0:
                             pij += (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj))
                         s = -mj * pij * fij
@@ -110,6 +119,17 @@ def wcsph_rates(x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
             acc[i, 2] = 0.0
             drho[i] = dr
         mu_max[i] = mumax
+
+
+@njit(cache=True, parallel=True)
+def step_limits(acc, mu_max):
+    """(max_i mu_max_i, max_i |a_i|^2) for the time-step limits."""
+    m = 0.0
+    a2 = 0.0
+    for i in prange(acc.shape[0]):
+        m = max(m, mu_max[i])
+        a2 = max(a2, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+    return m, a2
 
 
 @dataclass
@@ -131,7 +151,7 @@ class WCSPH:
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)
-        self._f, self._df = self.kernel.shape(self.dim)
+        self._ktag = self.kernel.tag(self.dim)
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
 
@@ -146,6 +166,8 @@ class WCSPH:
             self.acc = np.zeros((n, 3))
             self.drho = np.zeros(n)
             self.mu_max = np.zeros(n)
+            self.pr = np.zeros(n)
+            self.vol = np.zeros(n)
             self._n = n
 
     def rates(self, ps, cl: CellList):
@@ -156,14 +178,15 @@ class WCSPH:
         inv_h = 1.0 / h
         r2max = self.radius**2
         if isinstance(self.density, Summation):
-            summation_density(ps.x, ps.mass, ps.kind, cells, start, nx, ny, dim, reach, self._f,
+            summation_density(ps.x, ps.mass, ps.kind, cells, start, nx, ny, dim, reach, self._ktag,
                               self._sigma / h**dim, inv_h, r2max, ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
+        particle_terms(self.p, ps.rho, ps.mass, self.pr, self.vol)
         d = self.diffusion
         dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
         hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
-        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, ps.kind, self.p, self.c, cells, start, nx, ny, dim, reach,
-                    self._df, self._sigma / h ** (dim + 1), inv_h, h, r2max,
+        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, self.c, cells, start, nx, ny, dim,
+                    reach, self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
                     self.viscosity.alpha, self.viscosity.beta, dhc0, hyd, self.eos.rho0, self.gravity,
                     not isinstance(self.density, Summation),
                     self.acc, self.drho, self.mu_max)
@@ -173,7 +196,7 @@ class WCSPH:
         """(dt_cv, dt_f) of Monaghan & Kos (1999) from the last rates:
         dt_cv = min_i h / (c0 + max_j |mu_ij|), dt_f = min_i sqrt(h / |a_i|)."""
         h = self.h
-        dt_cv = h / (self.eos.c0 + float(self.mu_max.max(initial=0.0)))
-        amax = float(np.sqrt((self.acc**2).sum(axis=1)).max(initial=0.0))
-        dt_f = np.sqrt(h / amax) if amax > 0 else np.inf
+        mu, a2 = step_limits(self.acc, self.mu_max)
+        dt_cv = h / (self.eos.c0 + mu)
+        dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
         return dt_cv, dt_f

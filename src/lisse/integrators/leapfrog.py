@@ -1,0 +1,81 @@
+"""Kick-drift-kick leapfrog with one rate evaluation per step (velocity Verlet; Monaghan 2005,
+section 8.1; Springel 2005 for the predicted velocities of the velocity-dependent terms).
+
+With the rates (a^n, D^n) kept from the end of the previous step:
+  kick:   v^{n+1/2} = v^n + dt/2 a^n,          rho^{n+1/2} = rho^n + dt/2 D^n,
+  drift:  x^{n+1}   = x^n + dt v^{n+1/2},
+  rates at x^{n+1} with the predicted v* = v^n + dt a^n, rho* = rho^n + dt D^n -> a^{n+1}, D^{n+1},
+  kick:   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}, rho^{n+1} = rho^{n+1/2} + dt/2 D^{n+1}.
+Second order and time-reversible for the conservative forces; the viscous and diffusive terms
+see predicted values. Half the cost of the two-evaluation symplectic scheme.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half):
+    h = 0.5 * dt
+    for i in prange(x.shape[0]):
+        rho_half[i] = rho[i] + h * drho_n[i]
+        rho[i] = rho_half[i] + h * drho_n[i]
+        for d in range(3):
+            vh = v[i, d] + h * acc_n[i, d]
+            v_half[i, d] = vh
+            x[i, d] += dt * vh
+            v[i, d] = vh + h * acc_n[i, d]
+
+
+@njit(cache=True, parallel=True)
+def _kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n):
+    h = 0.5 * dt
+    for i in prange(v.shape[0]):
+        rho[i] = rho_half[i] + h * drho[i]
+        drho_n[i] = drho[i]
+        for d in range(3):
+            v[i, d] = v_half[i, d] + h * acc[i, d]
+            acc_n[i, d] = acc[i, d]
+
+
+class Leapfrog:
+    name = "leapfrog"
+    evaluations_per_step = 1
+
+    def __init__(self, timestep):
+        self.timestep = timestep
+        self._primed = False
+        self._limits = None
+
+    def setup(self, system) -> None:
+        ps = system.particles
+        for name, like in (("v_half", ps.v), ("rho_half", ps.rho), ("acc_n", ps.v), ("drho_n", ps.rho)):
+            if name not in ps.fields:
+                ps.add_field(name, np.zeros_like(like))
+
+    def state(self) -> dict:
+        return {"primed": self._primed, "limits": self._limits}
+
+    def set_state(self, state: dict) -> None:
+        self._primed = bool(state.get("primed", False))
+        self._limits = state.get("limits")
+
+    def step(self, system, t: float, dt_max: float) -> float:
+        if not self._primed:
+            acc, drho = system.rates(t)
+            ps = system.particles
+            ps.acc_n[:] = acc
+            ps.drho_n[:] = drho
+            self._limits = system.time_step_limits()
+            self._primed = True
+        dt = min(self.timestep(*self._limits), dt_max)
+        ps = system.particles
+        _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half)
+        system.constrain(t + dt)
+        acc, drho = system.rates(t + dt)
+        self._limits = system.time_step_limits()
+        ps = system.particles
+        _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n)
+        system.constrain(t + dt)
+        return dt
