@@ -51,12 +51,13 @@ def test_free_cloud_conserves_mass_and_momentum(integrator):
 
 
 def test_3d_hydrostatic_column_bottom_pressure():
-    """A small 3D column keeps its bottom pressure within 2 % of rho0 g H."""
-    H = 0.3
+    """A small 3D column keeps its bottom pressure within 2 % of rho0 g H (the gauge, 4h wide,
+    stands 2h clear of the side walls, which share the load near them)."""
+    H = 0.2
     case = Case(name="column3d", dim=3, dp=0.025, t_end=0.6, gravity=(0.0, 0.0, -9.81),
-                fluids=(FluidBlock(Box((0, 0, 0), (0.15, 0.15, H))),),
-                walls=(Tank((0, 0, 0), (0.15, 0.15, H + 0.1)),), coef_sound=20.0, probe_every=0.01,
-                probes=(WallPressure("bottom", at=(0.075, 0.075, 0.0), normal=(0, 0, 1)),))
+                fluids=(FluidBlock(Box((0, 0, 0), (0.3, 0.3, H))),),
+                walls=(Tank((0, 0, 0), (0.3, 0.3, H + 0.05)),), coef_sound=20.0, probe_every=0.01,
+                probes=(WallPressure("bottom", at=(0.15, 0.15, 0.0), normal=(0, 0, 1)),))
     res = Simulation(case).run(progress=False)
     t, p = res.probes["t"], res.probes["bottom"]
     mean = p[t >= 0.4].mean()

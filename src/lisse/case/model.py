@@ -50,7 +50,7 @@ class Case:
     alpha: float = 0.02  # artificial viscosity [-]
     delta: float = 0.1  # delta-SPH density diffusion; 0 switches it off [-]
     boundary: str = "dynamic"
-    integrator: str = "symplectic"
+    integrator: str = "leapfrog"
     cfl: float = 0.2  # [-]
     probes: tuple = ()
     frames: int = 50  # output frames over the run (besides the initial one)

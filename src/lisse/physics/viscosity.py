@@ -2,7 +2,8 @@
 
 ArtificialViscosity (Monaghan 1992, eq. 4.2): for approaching pairs (v_ij . r_ij < 0)
 Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij, mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),
-eta^2 = 0.01 h^2, c_ij and rho_ij the pair means; Pi_ij [m^5 / (kg s^2)] enters the momentum
+eta^2 = 0.01 h^2, rho_ij the pair mean and c_ij = c0 (as in DualSPHysics; the sound speed of a
+weakly-compressible liquid differs from c0 by about 1 %); Pi_ij [m^5 / (kg s^2)] enters the momentum
 equation beside p_i / rho_i^2 + p_j / rho_j^2. alpha ~ 0.01-0.02 for free-surface water.
 """
 from dataclasses import dataclass

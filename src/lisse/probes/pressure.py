@@ -10,7 +10,8 @@ centred at `at`, divided by the face's area:
 
 F_i the force of the fluid on wall particle i (probes/wall_force.py), n the wall's unit normal
 into the fluid, over the wall particles of every layer whose centre lies within width/2 of `at`
-along the wall; n_face of them are in the first layer, each standing for dp^(dim-1) of wall. This reads rho0 g H in a still tank whatever gap the fluid keeps from the wall.
+along the wall; n_face of them are in the first layer, each standing for dp^(dim-1) of wall. This reads rho0 g H in a still tank whatever gap the fluid keeps from the wall. Place the gauge
+at least 2h from any other wall: near a corner the wall particles of both walls share the load.
 Units: Pa.
 """
 from __future__ import annotations

@@ -17,7 +17,7 @@ from ..neighbours.cell_list import offsets, row_range
 
 
 @njit(cache=True, parallel=True)
-def _wall_forces(sel, x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, reach,
+def _wall_forces(sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim, reach,
                  ktag, fac_dw, inv_h, h, r2max, alpha, out):
     kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
@@ -47,7 +47,7 @@ def _wall_forces(sel, x, v, rho, mass, kind, p, c, cells, start, nx, ny, dim, re
                     pij = pri + p[j] / (rho[j] * rho[j])
                     if vr < 0.0:
                         mu = h * vr / (rr + eta2)
-                        pij += -alpha * 0.5 * (c[i] + c[j]) * mu / (0.5 * (rho[i] + rho[j]))
+                        pij += -alpha * c0 * mu / (0.5 * (rho[i] + rho[j]))
                     s = -mass[i] * mass[j] * pij * fij
                     f0 += s * r0
                     f1 += s * r1
@@ -64,7 +64,7 @@ def wall_forces(system, selection: np.ndarray) -> np.ndarray:
     if len(selection) == 0:
         return out
     cells, start, nx, ny, dim, reach = cl.args
-    _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.v, ps.rho, ps.mass, ps.kind, sch.p, sch.c,
+    _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.v, ps.rho, ps.mass, ps.kind, sch.p, sch.eos.c0,
                  cells, start, nx, ny, dim, reach, sch.kernel.tag(dim), sch.kernel.sigma_d(dim) / sch.h ** (dim + 1),
                  1.0 / sch.h, sch.h, sch.radius**2, sch.viscosity.alpha, out)
     return out

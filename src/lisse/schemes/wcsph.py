@@ -12,8 +12,8 @@ fluid particles feel wall particles through the same pressure and viscous terms.
 
 The loop is one compiled, fused pass: each particle writes only its own rates (no races), in
 the fixed order of the sorted cells, so results do not depend on the number of threads.
-It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| for the time-step
-limit of Monaghan & Kos (1999).
+It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| over approaching pairs
+(where the viscous term acts) for the time-step limit of Monaghan & Kos (1999).
 
 Units: SI throughout (rho [kg/m^3], v [m/s], p [Pa], accelerations [m/s^2]).
 """
@@ -44,26 +44,31 @@ def particle_terms(p, rho, mass, pr, vol):
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates(x, v, rho, mass, vol, kind, pr, c, cells, start, nx, ny, dim, reach,
+def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
-                alpha, beta, dhc0, hyd, rho0, g, continuity_fluid,
+                alpha, beta, c0, dhc0, hyd, g, continuity_fluid,
                 acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring).
 
-    fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij; pr = p / rho^2,
-    vol = m / rho (see particle_terms). dhc0 = delta h c0 (0 switches diffusion off); hyd = rho0 / c0^2 for the hydrostatic
-    correction (0 switches it off); continuity_fluid = False leaves fluid drho to summation.
+    dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
+    (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
+    pr = p / rho^2, vol = m / rho (see particle_terms). The artificial viscosity uses c0 for
+    the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
+    approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
+    diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
+    continuity_fluid = False leaves fluid drho to summation.
     """
-    kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
+    kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
+    dim = len(dtag)
     ry, rz = offsets(dim, reach)
     eta2 = 0.01 * h * h
     gx, gy, gz = g[0], g[1], g[2]
+    av = alpha * c0 * h
     for i in prange(x.shape[0]):
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
         rhoi = rho[i]
         pri = pr[i]
-        ci = c[i]
         fluid_i = kind[i] == 0
         a0 = 0.0
         a1 = 0.0
@@ -80,30 +85,35 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, c, cells, start, nx, ny, dim, re
                     if not fluid_i and not fluid_j:
                         continue
                     r0 = xi0 - x[j, 0]
-                    r1 = xi1 - x[j, 1]
-                    r2_ = xi2 - x[j, 2]
-                    rr = r0 * r0 + r1 * r1 + r2_ * r2_
+                    r1 = 0.0
+                    r2_ = 0.0
+                    rr = r0 * r0
+                    if dim >= 2:
+                        r1 = xi1 - x[j, 1]
+                        rr += r1 * r1
+                    if dim >= 3:
+                        r2_ = xi2 - x[j, 2]
+                        rr += r2_ * r2_
                     if rr >= r2max or rr < 1e-24 * r2max:
                         continue
                     fij = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
-                    w0 = vi0 - v[j, 0]
-                    w1 = vi1 - v[j, 1]
-                    w2 = vi2 - v[j, 2]
-                    vr = w0 * r0 + w1 * r1 + w2 * r2_
+                    vr = (vi0 - v[j, 0]) * r0
+                    if dim >= 2:
+                        vr += (vi1 - v[j, 1]) * r1
+                    if dim >= 3:
+                        vr += (vi2 - v[j, 2]) * r2_
                     mj = mass[j]
-                    rhoj = rho[j]
                     dr += mj * vr * fij
-                    mu = h * vr / (rr + eta2)
-                    amu = abs(mu)
-                    if amu > mumax:
-                        mumax = amu
+                    pij = pri + pr[j]
+                    if vr < 0.0:
+                        mu = vr / (rr + eta2)  # mu_ij / h
+                        if -mu > mumax:
+                            mumax = -mu
+                        pij += (-av * mu + beta * h * h * mu * mu) * 2.0 / (rhoi + rho[j])
                     if fluid_i:
                         if fluid_j and dhc0 > 0.0:
-                            drh = rhoj - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
+                            drh = rho[j] - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
                             dd -= 2.0 * drh * fij * vol[j]
-                        pij = pri + pr[j]
-                        if vr < 0.0:
-                            pij += (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj))
                         s = -mj * pij * fij
                         a0 += s * r0
                         a1 += s * r1
@@ -118,7 +128,7 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, c, cells, start, nx, ny, dim, re
             acc[i, 1] = 0.0
             acc[i, 2] = 0.0
             drho[i] = dr
-        mu_max[i] = mumax
+        mu_max[i] = h * mumax
 
 
 @njit(cache=True, parallel=True)
@@ -185,9 +195,9 @@ class WCSPH:
         d = self.diffusion
         dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
         hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
-        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, self.c, cells, start, nx, ny, dim,
+        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
                     reach, self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
-                    self.viscosity.alpha, self.viscosity.beta, dhc0, hyd, self.eos.rho0, self.gravity,
+                    self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
                     not isinstance(self.density, Summation),
                     self.acc, self.drho, self.mu_max)
         return self.acc, self.drho
