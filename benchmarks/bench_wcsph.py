@@ -3,8 +3,11 @@
     python benchmarks/bench_wcsph.py                 # all three resolutions, 1 and 2 threads
     python benchmarks/bench_wcsph.py --dp 0.00875 --integrator verlet
 
-For each resolution, a fresh process builds the dam break, warms up (JIT), then times a fixed
-number of steps from the initial state, `--repeats` times per thread count, and prints the median.
+For each resolution, a fresh process builds the dam break, runs it untimed to t = --t-warm
+(default 0.1 s: the column is collapsing and the particles have left their initial lattice,
+where branch prediction makes the loops unrealistically fast), then times a fixed number of
+steps from there, `--repeats` times per thread count (each repeat from the same state), and
+prints the median.
 Microseconds per particle-step = loop wall time / steps / all particles (fluid and wall), as the
 peers are counted. Also printed: peak resident memory of that process, and the JIT time of the
 first step with an empty on-disk cache (cold) and with the cache filled (cached).
@@ -25,7 +28,8 @@ import json, resource, sys, time
 import numpy as np, numba
 import lisse
 from lisse.simulation import Simulation
-dp, integrator, steps, repeats, threads = float(sys.argv[1]), sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), [int(t) for t in sys.argv[5].split(',')]
+import copy
+dp, integrator, steps, repeats, threads, t_warm = float(sys.argv[1]), sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), [int(t) for t in sys.argv[5].split(',')], float(sys.argv[6])
 case = lisse.builtin_case('dam-break', dp=dp, integrator=integrator)
 t0 = time.perf_counter()
 sim = Simulation(case)
@@ -33,26 +37,34 @@ sim.system.begin_step(); sim.integrator.step(sim.system, 0.0, 1.0)
 first = time.perf_counter() - t0
 out = {'dp': dp, 'n_fluid': sim.system.n_fluid0, 'n_wall': sim.system.n_wall, 'first_step_s': first, 'us': {}}
 n = sim.system.n_fluid0 + sim.system.n_wall
+t = 0.0
+while t < t_warm:
+    sim.system.begin_step(); t += sim.integrator.step(sim.system, t, 1.0)
+fields = {k: a.copy() for k, a in sim.system.particles.fields.items()}
+istate = copy.deepcopy(sim.integrator.state())
 for th in threads:
     numba.set_num_threads(th)
     res = []
     for r in range(repeats):
-        s = Simulation(case)
-        s.system.begin_step(); s.integrator.step(s.system, 0.0, 1.0)  # warm (already compiled)
-        t = 0.0
+        for k, a in fields.items():
+            sim.system.particles.fields[k] = a.copy()
+        sim.integrator.set_state(copy.deepcopy(istate))
+        tt = t
         t1 = time.perf_counter()
         for k in range(steps):
-            s.system.begin_step()
-            t += s.integrator.step(s.system, t, 1.0)
+            sim.system.begin_step()
+            tt += sim.integrator.step(sim.system, tt, 1.0)
         res.append((time.perf_counter() - t1) / steps / n * 1e6)
     out['us'][th] = res
+out['t_warm'] = t
 out['peak_rss_mb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps(out))
 """
 
 
 def child(args, dp, threads, env=None):
-    cmd = [sys.executable, "-c", CHILD, str(dp), args.integrator, str(args.steps_for(dp)), str(args.repeats), threads]
+    cmd = [sys.executable, "-c", CHILD, str(dp), args.integrator, str(args.steps_for(dp)), str(args.repeats), threads,
+           str(args.t_warm)]
     r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         sys.exit(r.stderr)
@@ -62,19 +74,23 @@ def child(args, dp, threads, env=None):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--dp", type=float, nargs="*", default=[0.0175, 0.00875, 0.004375])
-    p.add_argument("--integrator", default="symplectic")
+    p.add_argument("--integrator", default="leapfrog")
     p.add_argument("--threads", default="1,2")
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--steps", type=int, default=None, help="timed steps (default: about 2e7 particle-steps)")
     p.add_argument("--no-jit", action="store_true", help="skip the cold/cached JIT measurement")
+    p.add_argument("--t-warm", type=float, default=0.1, help="simulated time run untimed before timing [s]")
     args = p.parse_args()
     args.steps_for = lambda dp: args.steps or max(20, int(2e7 / (6500 * (0.0175 / dp) ** 2 * 1.2)))
-    print(f"# lisse WCSPH benchmark: dam break, integrator {args.integrator}; uptime: {os.popen('uptime').read().strip()}")
+    print(f"# lisse WCSPH benchmark: dam break, integrator {args.integrator}, h/dp 1.5, timed after t = {args.t_warm} s; "
+          f"uptime: {os.popen('uptime').read().strip()}")
     if not args.no_jit:
         with tempfile.TemporaryDirectory() as cache:
             env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-            cold = child(argparse.Namespace(**{**vars(args), "repeats": 1, "steps": 1}), 0.05, "1", env)
-            warm = child(argparse.Namespace(**{**vars(args), "repeats": 1, "steps": 1}), 0.05, "1", env)
+            quick = argparse.Namespace(**{**vars(args), "repeats": 1, "steps": 1, "t_warm": 0.0})
+            quick.steps_for = lambda dp: 1
+            cold = child(quick, 0.05, "1", env)
+            warm = child(quick, 0.05, "1", env)
         print(f"JIT (first step incl. compile): cold {cold['first_step_s']:.1f} s, from on-disk cache {warm['first_step_s']:.2f} s")
     print(f"{'dp [m]':>9} {'fluid':>7} {'wall':>6} {'steps':>6} " + " ".join(f"{'us/ps ' + t + 'T':>12}" for t in args.threads.split(",")) + f" {'peak MB':>8}")
     for dp in args.dp:

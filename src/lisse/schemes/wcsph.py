@@ -104,12 +104,11 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
                         vr += (vi2 - v[j, 2]) * r2_
                     mj = mass[j]
                     dr += mj * vr * fij
-                    pij = pri + pr[j]
-                    if vr < 0.0:
-                        mu = vr / (rr + eta2)  # mu_ij / h
-                        if -mu > mumax:
-                            mumax = -mu
-                        pij += (-av * mu + beta * h * h * mu * mu) * 2.0 / (rhoi + rho[j])
+                    # Artificial viscosity on approaching pairs, written without a branch (a
+                    # mispredicted branch per pair cost more than the arithmetic).
+                    mu = min(vr, 0.0) / (rr + eta2)  # mu_ij / h, <= 0
+                    mumax = max(mumax, -mu)
+                    pij = pri + pr[j] + (-av * mu + beta * h * h * mu * mu) * 2.0 / (rhoi + rho[j])
                     if fluid_i:
                         if fluid_j and dhc0 > 0.0:
                             drh = rho[j] - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
