@@ -16,6 +16,14 @@ from .io import write_probes_csv, write_pvd, write_vtu
 
 
 class Callback:
+    """Each callback may carry state that a checkpoint saves (`state`) and a resume restores."""
+
+    def state(self) -> dict:
+        return {}
+
+    def set_state(self, state: dict) -> None:
+        pass
+
     def start(self, sim) -> None:
         pass
 
@@ -64,9 +72,17 @@ class FrameWriter(Callback):
         write_pvd(self.out / "particles.pvd", self.entries)
         self.io_s += time.perf_counter() - t0
 
+    def state(self) -> dict:
+        return {"entries": self.entries, "k": self.every.k}
+
+    def set_state(self, state: dict) -> None:
+        self.entries = [(float(t), str(f)) for t, f in state["entries"]]
+        self.every.k = int(state["k"])
+
     def start(self, sim) -> None:
-        self.every.due(sim.t)
-        self.write(sim)
+        if not self.entries:
+            self.every.due(sim.t)
+            self.write(sim)
 
     def after_step(self, sim) -> None:
         if self.every.due(sim.t):
@@ -94,19 +110,29 @@ class ProbeRecorder(Callback):
         self.rows.append([sim.t] + [p.sample(sim.system) for p in self.probes])
         self.io_s += time.perf_counter() - t0
 
+    def state(self) -> dict:
+        return {"k": self.every.k}
+
+    def set_state(self, state: dict) -> None:
+        self.every.k = int(state["k"])
+
     def start(self, sim) -> None:
-        self.every.due(sim.t)
-        self.sample(sim)
+        if not self.rows:
+            self.every.due(sim.t)
+            self.sample(sim)
 
     def after_step(self, sim) -> None:
         if self.every.due(sim.t):
             self.sample(sim)
 
+    def save(self) -> None:
+        if self.out is not None:
+            write_probes_csv(self.out / "probes.csv", [p.name for p in self.probes], self.rows)
+
     def finish(self, sim) -> None:
         if self.rows[-1][0] < sim.t:
             self.sample(sim)
-        if self.out is not None:
-            write_probes_csv(self.out / "probes.csv", [p.name for p in self.probes], self.rows)
+        self.save()
 
     def series(self) -> dict[str, np.ndarray]:
         a = np.array(self.rows, dtype=float)
@@ -114,6 +140,31 @@ class ProbeRecorder(Callback):
         for k, p in enumerate(self.probes):
             out[p.name] = a[:, k + 1]
         return out
+
+
+class Checkpointer(Callback):
+    """Writes checkpoint.h5 (and probes.csv) every `interval` of simulated time and at the end."""
+
+    def __init__(self, out: Path, interval: float):
+        self.out = Path(out)
+        self.every = Every(interval)
+        self.io_s = 0.0
+        self.every.due(0.0)
+
+    def state(self) -> dict:
+        return {"k": self.every.k}
+
+    def set_state(self, state: dict) -> None:
+        self.every.k = int(state["k"])
+
+    def after_step(self, sim) -> None:
+        if self.every.due(sim.t):
+            t0 = time.perf_counter()
+            sim.save_checkpoint(self.out / "checkpoint.h5")
+            self.io_s += time.perf_counter() - t0
+
+    def finish(self, sim) -> None:
+        sim.save_checkpoint(self.out / "checkpoint.h5")
 
 
 class Progress(Callback):

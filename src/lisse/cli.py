@@ -12,6 +12,7 @@ from pathlib import Path
 from . import __version__
 from .case import CaseError, parse_override
 from .cases import BUILTIN, builtin_case
+from .errors import RunStopped
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -27,6 +28,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--threads", type=int, default=None, help="threads for the compiled loops (default: all cores)")
     r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     r.add_argument("--overwrite", action="store_true", help="replace an existing run folder")
+    r.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
 
     sub.add_parser("cases", help="list the built-in cases")
     return p
@@ -36,8 +38,13 @@ def _run(args) -> int:
     overrides = dict(parse_override(s) for s in args.set)
     case = builtin_case(args.case, **overrides)
     out = Path(args.out) if args.out else Path("runs") / case.name
-    if (out / "summary.json").exists() and not args.overwrite:
-        raise CaseError(f"--out: {str(out)!r} already holds a run; pass --overwrite to replace it or choose another folder")
+    if args.resume and args.overwrite:
+        raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")
+    if not args.resume and out.exists() and any(out.iterdir()):
+        if not args.overwrite:
+            raise CaseError(f"--out: {str(out)!r} already holds a run; pass --resume to continue it, --overwrite "
+                            "to replace it, or choose another folder")
+        _clear_run_folder(out)
     from .simulation import Simulation, set_threads
 
     try:
@@ -51,12 +58,23 @@ def _run(args) -> int:
               f"t_end = {case.t_end:g} s, c0 = {case.sound_speed:.4g} m/s, {sim.threads} threads -> {out}",
               file=sys.stderr)
     progress = (not args.quiet) and sys.stderr.isatty()
-    result = sim.run(out, progress=progress)
+    result = sim.run(out, progress=progress, resume=args.resume)
     if not args.quiet:
         s = result.summary
         print(json.dumps({k: s[k] for k in ("steps", "wall_s", "us_per_particle_step", "n_escaped",
                                             "n_wall_crossings")}, indent=None), file=sys.stderr)
     return 0
+
+
+RUN_FILES = ("particles.pvd", "probes.csv", "summary.json", "checkpoint.h5", "last_good.h5", "blowup.json",
+             "escaped.csv")
+
+
+def _clear_run_folder(out: Path) -> None:
+    """Remove what an earlier run wrote (and only that) before --overwrite starts again."""
+    for f in out.iterdir():
+        if f.name in RUN_FILES or (f.name.startswith("particles_") and f.suffix == ".vtu"):
+            f.unlink()
 
 
 def main(argv=None) -> int:
@@ -71,6 +89,9 @@ def main(argv=None) -> int:
     except CaseError as e:
         print(f"lisse: error: {e}", file=sys.stderr)
         return 2
+    except RunStopped as e:
+        print(f"lisse: {e}", file=sys.stderr)
+        return e.exit_code
     except KeyboardInterrupt:
         print("lisse: interrupted", file=sys.stderr)
         return 130

@@ -1,8 +1,19 @@
-"""The Simulation: a Case, its System, an integrator, and the time loop with its callbacks."""
+"""The Simulation: a Case, its System, an integrator, and the time loop with its callbacks.
+
+A run writes its folder as it goes (frames, probes, checkpoints), stops cleanly on SIGINT or
+SIGTERM (finishing the step, saving a checkpoint and the outputs), stops with a diagnostic when
+the scheme blows up (saving the last good state), and resumes from its latest checkpoint bit
+for bit (`run(out, resume=True)`).
+"""
 from __future__ import annotations
 
+import errno
+import hashlib
+import json
 import os
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,12 +21,16 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from . import __version__
-from .callbacks import FrameWriter, ProbeRecorder, Progress
+from . import __version__, health
+from .callbacks import Checkpointer, FrameWriter, ProbeRecorder, Progress
 from .case import Case
+from .errors import BlowUp, Interrupted, OutputError
 from .integrators import INTEGRATORS, AdaptiveTimeStep
 from .io import write_summary
+from .io.checkpoint import read_checkpoint, write_checkpoint
 from .system import System
+
+GOOD_STATE_EVERY = 10  # steps between in-memory copies of the last good state
 
 
 @dataclass
@@ -36,6 +51,32 @@ def set_threads(n: int | None) -> int:
     return numba.get_num_threads()
 
 
+def case_fingerprint(case: Case) -> str:
+    """A digest of everything in the case, so a resume refuses a different case."""
+    return hashlib.sha256(repr(case).encode()).hexdigest()[:16]
+
+
+class _Signals:
+    """Turns SIGINT / SIGTERM into a flag the time loop checks after each step."""
+
+    def __init__(self):
+        self.received: int | None = None
+        self._old = {}
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._old[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        self.received = signum
+
+    def __exit__(self, *exc):
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+
+
 class Simulation:
     def __init__(self, case: Case, threads: int | None = None):
         self.case = case
@@ -47,71 +88,211 @@ class Simulation:
         self.t = 0.0
         self.step = 0
         self.dt = 0.0
+        self.dt_first = None
+        self.dt_min = np.inf
+        self.dt_max = 0.0
+        self.loop_s_before = 0.0  # time-loop wall time of earlier sessions (resumed runs)
+        self.callbacks = []
 
+    # -- state ------------------------------------------------------------------------------
+    def _meta(self) -> dict:
+        s = self.system
+        return {
+            "lisse_version": __version__, "case": self.case.name, "fingerprint": case_fingerprint(self.case),
+            "t": self.t, "step": self.step, "dt": self.dt, "dt_first": self.dt_first,
+            "dt_min": self.dt_min if np.isfinite(self.dt_min) else None, "dt_max": self.dt_max,
+            "integrator": self.integrator.state(), "n_escaped": s.n_escaped,
+            "loop_s": self.loop_s_before + getattr(self, "_loop_s_now", 0.0),
+            "callbacks": {type(cb).__name__: cb.state() for cb in self.callbacks},
+        }
+
+    def _arrays(self) -> dict:
+        s = self.system
+        arrays = {"escaped_ids": np.array(s.escaped_ids, dtype=np.int64),
+                  "crossed_ids": np.array(sorted(s.crossed_ids), dtype=np.int64)}
+        for cb in self.callbacks:
+            if isinstance(cb, ProbeRecorder):
+                arrays["probe_rows"] = np.array(cb.rows, dtype=float).reshape(len(cb.rows), len(cb.probes) + 1)
+        return arrays
+
+    def save_checkpoint(self, path) -> None:
+        for cb in self.callbacks:
+            if isinstance(cb, ProbeRecorder):
+                cb.save()
+        write_checkpoint(path, self.system.particles.fields, self._meta(), self._arrays())
+
+    def restore(self, path) -> None:
+        fields, meta, arrays = read_checkpoint(path)
+        if meta["fingerprint"] != case_fingerprint(self.case):
+            from .case import CaseError
+
+            raise CaseError(f"--resume: the checkpoint {str(path)!r} belongs to a different case "
+                            f"({meta['case']!r} with other settings); run it with the same case and --set values")
+        ps = self.system.particles
+        ps.fields = {k: np.ascontiguousarray(v) for k, v in fields.items()}
+        ps._spare.clear()
+        self.t, self.step, self.dt = float(meta["t"]), int(meta["step"]), float(meta["dt"])
+        self.dt_first = meta["dt_first"]
+        self.dt_min = meta["dt_min"] if meta["dt_min"] is not None else np.inf
+        self.dt_max = meta["dt_max"]
+        self.loop_s_before = float(meta["loop_s"])
+        self.integrator.set_state(meta["integrator"])
+        s = self.system
+        s.n_escaped = int(meta["n_escaped"])
+        s.escaped_ids = arrays["escaped_ids"].tolist()
+        s.crossed_ids = set(arrays["crossed_ids"].tolist())
+        for cb in self.callbacks:
+            st = meta["callbacks"].get(type(cb).__name__)
+            if st is not None:
+                cb.set_state(st)
+            if isinstance(cb, ProbeRecorder) and "probe_rows" in arrays:
+                cb.rows = [list(r) for r in arrays["probe_rows"]]
+
+    # -- the run ----------------------------------------------------------------------------
     def run(self, out: str | os.PathLike | None = None, progress: bool | None = None,
-            overwrite: bool = True) -> Result:
-        """Run to t_end; write the run folder `out` if given. `progress` None: on a terminal."""
+            resume: bool = False, callbacks=()) -> Result:
+        """Run to t_end; write the run folder `out` if given. `progress` None: on a terminal.
+        resume: continue from out/checkpoint.h5. callbacks: extra `Callback` objects, called
+        after the built-in ones at every step."""
         case, system = self.case, self.system
         out_path = Path(out) if out is not None else None
         if out_path is not None:
             out_path.mkdir(parents=True, exist_ok=True)
         if progress is None:
             progress = sys.stderr.isatty()
-        probe_every = case.probe_every or case.t_end / 300.0
-        recorder = ProbeRecorder(case.probes, probe_every, out_path)
-        callbacks = [recorder]
+        recorder = ProbeRecorder(case.probes, case.probe_every or case.t_end / 300.0, out_path)
+        self.callbacks = [recorder]
         writer = None
         if out_path is not None:
             writer = FrameWriter(out_path, case.frames, case.t_end)
-            callbacks.append(writer)
+            self.callbacks.append(writer)
+            self.callbacks.append(Checkpointer(out_path, case.checkpoint_every or case.t_end / 10.0))
         if progress:
-            callbacks.append(Progress())
-        for cb in callbacks:
+            self.callbacks.append(Progress())
+        self.callbacks.extend(callbacks)
+        if resume:
+            ck = out_path / "checkpoint.h5" if out_path is not None else None
+            if ck is None or not ck.is_file():
+                from .case import CaseError
+
+                raise CaseError(f"--resume: no checkpoint in {str(out_path)!r}; start the run without --resume")
+            self.restore(ck)
+        try:
+            return self._loop(out_path, recorder, writer)
+        except OSError as e:
+            if e.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES):
+                raise OutputError(f"cannot write the run folder {str(out_path)!r}: {e.strerror} "
+                                  f"({e.filename or 'output file'}); the last good checkpoint "
+                                  f"{str(out_path / 'checkpoint.h5')!r} is kept") from None
+            raise
+
+    def _loop(self, out_path, recorder, writer) -> Result:
+        case, system = self.case, self.system
+        for cb in self.callbacks:
             cb.start(self)
         recorder.io_s = 0.0
         if writer is not None:
             writer.io_s = 0.0
-
-        dts = []
+        good = self._snapshot() if health.check(system.particles, case.rho0) is None else None
         t_wall0 = time.perf_counter()
         t_first = None
-        while self.t < case.t_end * (1 - 1e-12):
-            system.begin_step()
-            self.dt = self.integrator.step(system, self.t, case.t_end - self.t)
-            if not np.isfinite(self.dt) or self.dt <= 0:
-                raise FloatingPointError(f"time step collapsed to {self.dt!r} at t = {self.t:.6g} s")
-            self.t += self.dt
-            self.step += 1
-            dts.append(self.dt)
-            if t_first is None:
-                t_first = time.perf_counter()
-            for cb in callbacks:
-                cb.after_step(self)
+        with _Signals() as signals:
+            while self.t < case.t_end * (1 - 1e-12):
+                system.begin_step()
+                dt = self.integrator.step(system, self.t, case.t_end - self.t)
+                self.dt = dt
+                self.t += dt
+                self.step += 1
+                if self.dt_first is None:
+                    self.dt_first = dt
+                if self.t < case.t_end * (1 - 1e-12):  # the last step is cut to end at t_end
+                    self.dt_min = min(self.dt_min, dt)
+                self.dt_max = max(self.dt_max, dt)
+                if t_first is None:
+                    t_first = time.perf_counter()
+                report = health.check(system.particles, case.rho0)
+                if report is None and not (dt >= 1e-6 * self.dt_first or self.t >= case.t_end * (1 - 1e-12)):
+                    report = {"cause": f"time step {dt:.3g} s fell below 1e-6 of the first step's {self.dt_first:.3g} s",
+                              "n_bad": 0, "particles": []}
+                if report is not None:
+                    self._blow_up(out_path, report, good)
+                if self.step % GOOD_STATE_EVERY == 0:
+                    good = self._snapshot()
+                self._loop_s_now = time.perf_counter() - t_wall0
+                for cb in self.callbacks:
+                    cb.after_step(self)
+                if signals.received is not None:
+                    self._interrupted(out_path, signals.received)
         t_wall1 = time.perf_counter()
-        for cb in callbacks:
+        self._loop_s_now = t_wall1 - t_wall0
+        for cb in self.callbacks:
             cb.finish(self)
-
         loop_s = t_wall1 - t_wall0
-        first_s = (t_first or t_wall1) - t_wall0
         n_all = system.n_fluid0 + system.n_wall
         steady_steps = max(self.step - 1, 1)
         steady_s = t_wall1 - (t_first or t_wall0)
-        io_s = recorder.io_s + (writer.io_s if writer else 0.0)
+        io_s = sum(getattr(cb, "io_s", 0.0) for cb in self.callbacks)
+        summary = self._summary(loop_s, (t_first or t_wall1) - t_wall0, io_s,
+                                1e6 * (steady_s - io_s) / steady_steps / n_all if n_all else 0.0)
+        if out_path is not None:
+            write_summary(out_path / "summary.json", summary)
+            self._write_escaped(out_path)
+        return Result(summary, recorder.series(), system)
+
+    def _summary(self, loop_s, first_s, io_s, us) -> dict:
+        case, system = self.case, self.system
         ps = system.particles
-        summary = {
+        return {
             "case": case.name, "dim": case.dim, "dp": case.dp, "h": case.h, "kernel": case.kernel,
             "integrator": case.integrator, "evaluations_per_step": self.integrator.evaluations_per_step,
             "c0": case.sound_speed, "cfl": case.cfl, "alpha": case.alpha, "delta": case.delta,
             "density": case.density, "boundary": case.boundary,
             "n_fluid": system.n_fluid0, "n_boundary": system.n_wall, "n_fluid_final": system.n_fluid,
-            "steps": self.step, "t_end": self.t, "dt_min": float(min(dts)) if dts else 0.0,
-            "dt_max": float(max(dts)) if dts else 0.0,
-            "wall_s": loop_s, "first_step_s": first_s, "io_s": io_s,
-            "us_per_particle_step": 1e6 * (steady_s - io_s) / steady_steps / n_all if n_all else 0.0,
+            "steps": self.step, "t_end": self.t,
+            "dt_min": float(self.dt_min) if np.isfinite(self.dt_min) else self.dt, "dt_max": float(self.dt_max),
+            "wall_s": loop_s + self.loop_s_before, "first_step_s": first_s, "io_s": io_s,
+            "us_per_particle_step": us,
             "n_escaped": system.n_escaped, "n_wall_crossings": len(system.crossed_ids),
             "mass_error": float(abs(ps.mass.sum() - system.total_mass0) / system.total_mass0),
             "threads": self.threads, "lisse_version": __version__,
         }
+
+    def _write_escaped(self, out_path) -> None:
+        from .io.atomic import write_text
+
+        ids = self.system.escaped_ids
+        write_text(out_path / "escaped.csv", "id\n" + "".join(f"{i}\n" for i in ids))
+
+    # -- early stops ------------------------------------------------------------------------
+    def _snapshot(self):
+        return ({k: a.copy() for k, a in self.system.particles.fields.items()}, self._meta(), self._arrays())
+
+    def _blow_up(self, out_path, report, good):
+        report = {"t": self.t, "step": self.step, "dt": self.dt, **report}
+        msg = (f"the run blew up at t = {self.t:.6g} s (step {self.step}): {report['cause']}"
+               + (f"; {report['n_bad']} particles, first id {report['particles'][0]['id']} at "
+                  f"{[round(c, 4) for c in report['particles'][0]['x'][: self.case.dim]]}" if report["particles"] else ""))
         if out_path is not None:
-            write_summary(out_path / "summary.json", summary)
-        return Result(summary, recorder.series(), system)
+            from .io.atomic import write_text
+
+            write_text(out_path / "blowup.json", json.dumps(report, indent=2) + "\n")
+            if good is not None:
+                write_checkpoint(out_path / "last_good.h5", *good)
+                msg += (f". The last good state (t = {good[1]['t']:.6g} s) is in {str(out_path / 'last_good.h5')!r}, "
+                        f"the report in {str(out_path / 'blowup.json')!r}")
+            for cb in self.callbacks:
+                if isinstance(cb, ProbeRecorder):
+                    cb.save()
+        msg += ". Try a smaller cfl, a larger coef_sound or a finer dp."
+        raise BlowUp(msg)
+
+    def _interrupted(self, out_path, signum):
+        name = signal.Signals(signum).name
+        if out_path is None:
+            raise Interrupted(f"{name}: stopped at t = {self.t:.6g} s (no run folder, nothing saved)", signum)
+        for cb in self.callbacks:
+            if isinstance(cb, FrameWriter):
+                cb.finish(self)
+        self.save_checkpoint(out_path / "checkpoint.h5")
+        raise Interrupted(f"{name}: stopped at t = {self.t:.6g} s after step {self.step}; checkpoint and outputs saved "
+                          f"in {str(out_path)!r}. Resume with the same command and --resume", signum)

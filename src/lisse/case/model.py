@@ -55,6 +55,7 @@ class Case:
     probes: tuple = ()
     frames: int = 50  # output frames over the run (besides the initial one)
     probe_every: float | None = None  # probe sampling interval [s]; default t_end / 300
+    checkpoint_every: float | None = None  # checkpoint interval [s]; default t_end / 10
     extras: dict = field(default_factory=dict)
 
     def __post_init__(self):
@@ -89,8 +90,10 @@ class Case:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
         if not isinstance(self.frames, int) or self.frames < 1:
             bad("frames", self.frames, "an integer >= 1")
-        if self.probe_every is not None and not (self.probe_every > 0):
-            bad("probe_every", self.probe_every, "a number > 0, or unset")
+        for name in ("probe_every", "checkpoint_every"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                bad(name, v, "a finite number > 0, or unset")
         if len(self.gravity) != self.dim:
             bad("gravity", self.gravity, f"{self.dim} components")
         if not self.fluids:
@@ -137,7 +140,7 @@ class Case:
 OVERRIDABLE = {
     "dp": float, "t_end": float, "kernel": str, "coef_sound": float, "c0": float, "alpha": float,
     "cfl": float, "h_over_dp": float, "delta": float, "density": str, "integrator": str,
-    "boundary": str, "rho0": float, "frames": int, "probe_every": float,
+    "boundary": str, "rho0": float, "frames": int, "probe_every": float, "checkpoint_every": float,
 }
 
 
