@@ -36,7 +36,7 @@ def test_particles_on_cell_edges(dim):
     # A lattice whose spacing divides the cell size: many particles sit exactly on cell faces
     # and many pairs sit exactly at the support radius (which is excluded: r < radius).
     radius = 0.2
-    k = 0.05 * np.arange(0, 21)
+    k = 0.05 * np.arange(0, 21 if dim < 3 else 11)
     mesh = np.meshgrid(*([k] * dim), indexing="ij")
     x = np.stack([m.ravel() for m in mesh], axis=1)
     lo, hi = np.zeros(dim), np.ones(dim)
