@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from . import __version__
-from .case import CaseError, parse_override
+from .case import CaseError, load_case, parse_override
 from .cases import BUILTIN, builtin_case
 from .errors import RunStopped
 
@@ -20,8 +20,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"lisse {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    r = sub.add_parser("run", help="run a built-in case")
-    r.add_argument("case", help="name of a built-in case (see `lisse cases`)")
+    r = sub.add_parser("run", help="run a built-in case or a TOML case file")
+    r.add_argument("case", help="name of a built-in case (see `lisse cases`) or path to a .toml case file")
     r.add_argument("--out", help="run folder (default: runs/NAME)")
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case field, e.g. --set dp=0.01 --set t_end=0.5")
@@ -36,7 +36,11 @@ def _parser() -> argparse.ArgumentParser:
 
 def _run(args) -> int:
     overrides = dict(parse_override(s) for s in args.set)
-    case = builtin_case(args.case, **overrides)
+    if args.case.endswith(".toml") or Path(args.case).is_file():
+        case = load_case(args.case)
+        case = case.with_overrides(**overrides) if overrides else case
+    else:
+        case = builtin_case(args.case, **overrides)
     out = Path(args.out) if args.out else Path("runs") / case.name
     if args.resume and args.overwrite:
         raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")

@@ -1,0 +1,183 @@
+"""Case files: a case described in TOML, read into the same validated Case as the Python API.
+
+TOML is data only: reading a case file never executes code. Layout (SI units):
+
+    name = "my-dam-break"
+    dim = 2
+    dp = 0.02              # particle spacing [m]
+    t_end = 1.0            # simulated time [s]
+    gravity = [0.0, -9.81]
+    kernel = "wendland_c2" # any scalar field of the Case (see case/model.py)
+
+    [[fluid]]              # one table per fluid block
+    box = { lo = [0.0, 0.0], hi = [1.0, 2.0] }
+    velocity = [0.0, 0.0]  # optional [m/s]
+
+    [[wall]]               # one table per wall body
+    tank = { lo = [0.0, 0.0], hi = [4.0, 3.0] }
+
+    [[probe]]              # kind = "wall_pressure" | "surge_front" | "column_height"
+    kind = "surge_front"
+    name = "front"
+
+Every error names the field, the value and what is allowed.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import MISSING, fields
+from pathlib import Path
+
+from ..geometry import Box, Tank
+from ..probes import ColumnHeight, SurgeFront, WallPressure
+from .model import Case, CaseError, FluidBlock
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight}
+_SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
+                 "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
+                 "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
+                 "frames": int, "probe_every": float, "checkpoint_every": float}
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe"}
+
+
+def _typed(where: str, value, typ):
+    if typ is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CaseError(f"{where}: got {value!r}; allowed: a number")
+        if not math.isfinite(value):
+            raise CaseError(f"{where}: got {value!r}; allowed: a finite number")
+        return float(value)
+    if typ is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise CaseError(f"{where}: got {value!r}; allowed: an integer")
+        return value
+    if not isinstance(value, str):
+        raise CaseError(f"{where}: got {value!r}; allowed: a string")
+    return value
+
+
+def _vector(where: str, value, dim: int) -> tuple:
+    if not isinstance(value, list) or len(value) != dim:
+        raise CaseError(f"{where}: got {value!r}; allowed: a list of {dim} numbers")
+    return tuple(_typed(f"{where}[{k}]", v, float) for k, v in enumerate(value))
+
+
+def _table(where: str, value, keys: set) -> dict:
+    if not isinstance(value, dict):
+        raise CaseError(f"{where}: got {value!r}; allowed: a table with keys {', '.join(sorted(keys))}")
+    unknown = set(value) - keys
+    if unknown:
+        k = sorted(unknown)[0]
+        raise CaseError(f"{where}.{k}: unknown key; allowed: {', '.join(sorted(keys))}")
+    return value
+
+
+def _box(where: str, value, dim: int, cls):
+    t = _table(where, value, {"lo", "hi"})
+    for k in ("lo", "hi"):
+        if k not in t:
+            raise CaseError(f"{where}.{k}: missing; a {cls.__name__.lower()} needs lo and hi")
+    lo, hi = _vector(f"{where}.lo", t["lo"], dim), _vector(f"{where}.hi", t["hi"], dim)
+    try:
+        return cls(lo, hi)
+    except ValueError as e:
+        raise CaseError(f"{where}: {e}") from None
+
+
+def _list_of_tables(data: dict, key: str) -> list:
+    v = data.get(key, [])
+    if not isinstance(v, list) or not all(isinstance(t, dict) for t in v):
+        raise CaseError(f"{key}: got {v!r}; allowed: tables written [[{key}]]")
+    return v
+
+
+def _probe(where: str, t: dict, dim: int):
+    kind = t.get("kind")
+    if kind not in PROBE_KINDS:
+        raise CaseError(f"{where}.kind: got {kind!r}; allowed: {', '.join(PROBE_KINDS)}")
+    cls = PROBE_KINDS[kind]
+    spec = {f.name: f for f in fields(cls) if f.name != "unit"}
+    _table(where, t, set(spec) | {"kind"})
+    args = {}
+    for name, f in spec.items():
+        if name not in t:
+            if f.default is MISSING:
+                raise CaseError(f"{where}.{name}: missing; a {kind} probe needs {name}")
+            continue
+        v = t[name]
+        if name in ("at", "normal"):
+            args[name] = _vector(f"{where}.{name}", v, dim)
+        elif name == "name":
+            args[name] = _typed(f"{where}.name", v, str)
+        elif name == "axis":
+            args[name] = _typed(f"{where}.axis", v, int)
+            if not 0 <= args[name] < dim:
+                raise CaseError(f"{where}.axis: got {v!r}; allowed: 0 to {dim - 1}")
+        else:
+            args[name] = _typed(f"{where}.{name}", v, float)
+    return cls(**args)
+
+
+def case_from_dict(data: dict, source: str = "case") -> Case:
+    """The Case described by a parsed TOML document (see the module docstring)."""
+    unknown = set(data) - _TOP
+    if unknown:
+        k = sorted(unknown)[0]
+        raise CaseError(f"{k}: unknown case field; allowed: {', '.join(sorted(_TOP))}")
+    for required in ("dim", "dp", "t_end"):
+        if required not in data:
+            raise CaseError(f"{required}: missing; a case needs dim, dp, t_end and at least one [[fluid]]")
+    kw = {k: _typed(k, data[k], typ) for k, typ in _SCALAR_TYPES.items() if k in data}
+    dim = kw["dim"]
+    if dim not in (1, 2, 3):
+        raise CaseError(f"dim: got {dim!r}; allowed: 1, 2 or 3")
+    kw.setdefault("name", Path(source).stem)
+    if "gravity" in data:
+        kw["gravity"] = _vector("gravity", data["gravity"], dim)
+    else:
+        kw["gravity"] = (0.0,) * (dim - 1) + (-9.81,)
+    fluids = []
+    for k, t in enumerate(_list_of_tables(data, "fluid")):
+        where = f"fluid[{k}]"
+        _table(where, t, {"box", "velocity", "hydrostatic"})
+        if "box" not in t:
+            raise CaseError(f"{where}.box: missing; a fluid block needs a box = {{ lo = [...], hi = [...] }}")
+        vel = _vector(f"{where}.velocity", t["velocity"], dim) if "velocity" in t else ()
+        hyd = t.get("hydrostatic", not any(vel))
+        if not isinstance(hyd, bool):
+            raise CaseError(f"{where}.hydrostatic: got {hyd!r}; allowed: true or false")
+        fluids.append(FluidBlock(_box(f"{where}.box", t["box"], dim, Box), vel, hyd))
+    walls = []
+    for k, t in enumerate(_list_of_tables(data, "wall")):
+        where = f"wall[{k}]"
+        _table(where, t, {"tank"})
+        if "tank" not in t:
+            raise CaseError(f"{where}.tank: missing; a wall body needs tank = {{ lo = [...], hi = [...] }}")
+        walls.append(_box(f"{where}.tank", t["tank"], dim, Tank))
+    probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
+    names = [p.name for p in probes]
+    if len(set(names)) != len(names):
+        raise CaseError(f"probe: names must differ, got {names!r}")
+    return Case(fluids=tuple(fluids), walls=tuple(walls), probes=probes, **kw)
+
+
+def load_case(path) -> Case:
+    """Read and validate the TOML case file at `path`."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise CaseError(f"{path}: no such case file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise CaseError(f"{path}: cannot read the case file ({e})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise CaseError(f"{path}: not valid TOML: {e}") from None
+    return case_from_dict(data, source=str(path))

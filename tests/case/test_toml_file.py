@@ -1,0 +1,69 @@
+"""Case files: the TOML form builds the same Case as Python; bad files give one clear error."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import lisse
+from lisse.case import CaseError, case_from_dict, load_case
+
+EXAMPLE = Path(__file__).parents[2] / "docs" / "examples" / "dam_break.toml"
+
+
+def test_example_equals_the_builtin_case():
+    assert load_case(EXAMPLE) == lisse.builtin_case("dam-break")
+
+
+BASE = {"dim": 2, "dp": 0.1, "t_end": 0.1, "fluid": [{"box": {"lo": [0, 0], "hi": [1, 1]}}],
+        "wall": [{"tank": {"lo": [0, 0], "hi": [2, 2]}}]}
+
+
+def with_(**changes):
+    d = {**BASE, **changes}
+    return {k: v for k, v in d.items() if v is not None}
+
+
+@pytest.mark.parametrize("data,words", [
+    (with_(colour="red"), ["colour", "unknown"]),
+    (with_(dp=-1), ["dp", "-1", "> 0"]),
+    (with_(dp="small"), ["dp", "small", "number"]),
+    (with_(t_end=0), ["t_end", "0"]),
+    (with_(dp=float("nan")), ["dp", "nan"]),
+    (with_(kernel="spline"), ["kernel", "spline", "wendland_c2"]),
+    (with_(dim=4), ["dim", "4"]),
+    (with_(fluid=[]), ["fluids", "at least one"]),
+    (with_(fluid=[{"box": {"lo": [0, 0], "hi": [1]}}]), ["fluid[0].box.hi", "2 numbers"]),
+    (with_(fluid=[{"box": {"lo": [1, 1], "hi": [0, 0]}}]), ["fluid[0].box", "hi must exceed lo"]),
+    (with_(fluid=[{"sphere": {}}]), ["fluid[0].sphere", "unknown key"]),
+    (with_(wall=[{"tank": {"lo": [0, 0]}}]), ["wall[0].tank.hi", "missing"]),
+    (with_(probe=[{"kind": "thermometer", "name": "x"}]), ["probe[0].kind", "thermometer", "surge_front"]),
+    (with_(probe=[{"kind": "wall_pressure", "name": "p"}]), ["probe[0].at", "missing"]),
+    (with_(gravity=[0, "down"]), ["gravity[1]", "down"]),
+    (with_(dp=None), ["dp", "missing"]),
+])
+def test_bad_case_names_field_and_value(data, words):
+    with pytest.raises(CaseError) as e:
+        case_from_dict(data)
+    for w in words:
+        assert w in str(e.value), str(e.value)
+
+
+def test_bad_files_through_the_command_line(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("dim = 2\ndp = [\n")
+    for target, word in ((bad, "not valid TOML"), (tmp_path / "missing.toml", "no such case file")):
+        r = subprocess.run([sys.executable, "-m", "lisse", "run", str(target), "--out", str(tmp_path / "o")],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2 and word in r.stderr and "Traceback" not in r.stderr
+
+
+def test_a_case_file_runs(tmp_path):
+    f = tmp_path / "tiny.toml"
+    f.write_text(EXAMPLE.read_text().replace("dp = 0.0175", "dp = 0.1").replace("t_end = 1.5", "t_end = 0.02"))
+    r = subprocess.run([sys.executable, "-m", "lisse", "run", str(f), "--out", str(tmp_path / "o"), "--quiet",
+                        "--set", "t_end=0.01"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    run = lisse.load_run(tmp_path / "o")
+    assert run.summary["case"] == "dam-break" and run.summary["dp"] == 0.1
+    assert run.summary["t_end"] == pytest.approx(0.01)
