@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from . import __version__
-from .case import CaseError, load_case, parse_override
+from .case import CaseError, case_to_toml, load_case, parse_override
 from .cases import BUILTIN, builtin_case
 from .errors import RunStopped
 
@@ -30,7 +30,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--overwrite", action="store_true", help="replace an existing run folder")
     r.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
 
-    sub.add_parser("cases", help="list the built-in cases")
+    c = sub.add_parser("cases", help="list the built-in cases")
+    c.add_argument("--show", metavar="NAME", help="print the case's TOML, to copy and edit")
     return p
 
 
@@ -87,6 +88,9 @@ def main(argv=None) -> int:
         if args.command == "run":
             return _run(args)
         if args.command == "cases":
+            if args.show:
+                print(case_to_toml(builtin_case(args.show)), end="")
+                return 0
             for name, mod in BUILTIN.items():
                 print(f"{name:14s} {mod.DESCRIPTION}")
             return 0

@@ -67,3 +67,13 @@ def test_a_case_file_runs(tmp_path):
     run = lisse.load_run(tmp_path / "o")
     assert run.summary["case"] == "dam-break" and run.summary["dp"] == 0.1
     assert run.summary["t_end"] == pytest.approx(0.01)
+
+
+@pytest.mark.parametrize("name", sorted(lisse.BUILTIN))
+def test_show_round_trips(name, tmp_path):
+    r = subprocess.run([sys.executable, "-m", "lisse", "cases", "--show", name], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    f = tmp_path / "c.toml"
+    f.write_text(r.stdout)
+    assert load_case(f) == lisse.builtin_case(name)

@@ -7,7 +7,7 @@ the whole case consistently.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 from ..geometry import Box, Tank
@@ -56,7 +56,6 @@ class Case:
     frames: int = 50  # output frames over the run (besides the initial one)
     probe_every: float | None = None  # probe sampling interval [s]; default t_end / 300
     checkpoint_every: float | None = None  # checkpoint interval [s]; default t_end / 10
-    extras: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.validate()

@@ -181,3 +181,49 @@ def load_case(path) -> Case:
     except tomllib.TOMLDecodeError as e:
         raise CaseError(f"{path}: not valid TOML: {e}") from None
     return case_from_dict(data, source=str(path))
+
+
+def _fmt(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (tuple, list)):
+        return "[" + ", ".join(_fmt(x) for x in v) + "]"
+    return repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def case_to_toml(case: Case) -> str:
+    """The TOML text of `case` (what `lisse cases --show NAME` prints); `load_case` reads it back
+    to an equal Case."""
+    lines = [f"# lisse case {case.name!r}: copy, edit, run with `lisse run FILE.toml`"]
+    defaults = {f.name: f.default for f in fields(Case) if f.default is not MISSING}
+    for name in ("name", "description", "dim", "dp", "t_end", "gravity"):
+        v = getattr(case, name)
+        if v != "" or name not in ("description",):
+            lines.append(f"{name} = {_fmt(v)}")
+    for name in _SCALAR_TYPES:
+        if name in ("name", "description", "dim", "dp", "t_end"):
+            continue
+        v = getattr(case, name)
+        if v is None:
+            continue
+        note = "" if v != defaults.get(name) else "  # default"
+        lines.append(f"{name} = {_fmt(v)}{note}")
+    for b in case.fluids:
+        lines += ["", "[[fluid]]", f"box = {{ lo = {_fmt(b.shape.lo)}, hi = {_fmt(b.shape.hi)} }}"]
+        if b.velocity:
+            lines.append(f"velocity = {_fmt(b.velocity)}")
+        if b.hydrostatic != (not any(b.velocity)):
+            lines.append(f"hydrostatic = {_fmt(b.hydrostatic)}")
+    for w in case.walls:
+        lines += ["", "[[wall]]", f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)} }}"]
+    for p in case.probes:
+        kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
+        lines += ["", "[[probe]]", f'kind = "{kind}"']
+        for f in fields(p):
+            v = getattr(p, f.name)
+            if f.name == "unit" or v is None:
+                continue
+            lines.append(f"{f.name} = {_fmt(v)}")
+    return "\n".join(lines) + "\n"
