@@ -29,19 +29,38 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     r.add_argument("--overwrite", action="store_true", help="replace an existing run folder")
     r.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
+    r.add_argument("--force", action="store_true", help="run even if the pre-flight check refuses the case")
+
+    k = sub.add_parser("check", help="check a case before running it: resolution, overlaps, Mach number, cost")
+    k.add_argument("case", help="name of a built-in case or path to a .toml case file")
+    k.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a case field")
+    k.add_argument("--no-timing", action="store_true", help="skip measuring the throughput on this machine")
 
     c = sub.add_parser("cases", help="list the built-in cases")
     c.add_argument("--show", metavar="NAME", help="print the case's TOML, to copy and edit")
     return p
 
 
-def _run(args) -> int:
+def _case(args):
     overrides = dict(parse_override(s) for s in args.set)
     if args.case.endswith(".toml") or Path(args.case).is_file():
         case = load_case(args.case)
-        case = case.with_overrides(**overrides) if overrides else case
-    else:
-        case = builtin_case(args.case, **overrides)
+        return case.with_overrides(**overrides) if overrides else case
+    return builtin_case(args.case, **overrides)
+
+
+def _check(args) -> int:
+    from .check import preflight
+    from .simulation import Simulation
+
+    sim = Simulation(_case(args))
+    report = preflight(sim.system, sim.integrator.evaluations_per_step, time_it=not args.no_timing)
+    print(report.text())
+    return 0 if report.ok else 2
+
+
+def _run(args) -> int:
+    case = _case(args)
     out = Path(args.out) if args.out else Path("runs") / case.name
     if args.resume and args.overwrite:
         raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")
@@ -57,6 +76,15 @@ def _run(args) -> int:
     except ValueError as e:
         raise CaseError(str(e)) from None
     sim = Simulation(case)
+    if not args.resume:
+        from .check import preflight
+
+        report = preflight(sim.system, sim.integrator.evaluations_per_step, time_it=False)
+        if not report.ok:
+            if not args.force:
+                raise CaseError("the pre-flight check refuses this case: " + "; ".join(report.problems)
+                                + " (see `lisse check`; --force runs it anyway)")
+            print("lisse: warning: " + "; ".join(report.problems), file=sys.stderr)
     if not args.quiet:
         s = sim.system
         print(f"lisse {__version__}: {case.name}: {s.n_fluid0} fluid + {s.n_wall} wall particles, dp = {case.dp:g} m, "
@@ -87,6 +115,8 @@ def main(argv=None) -> int:
     try:
         if args.command == "run":
             return _run(args)
+        if args.command == "check":
+            return _check(args)
         if args.command == "cases":
             if args.show:
                 print(case_to_toml(builtin_case(args.show)), end="")

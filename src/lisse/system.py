@@ -37,6 +37,10 @@ def count_outside(x, kind, lo, hi, dim):
     return n
 
 
+MAX_PARTICLES = 5e7  # about 20 GiB of particle data
+MAX_CELLS = 2e8
+
+
 def _vec3(v, dim):
     out = np.zeros(3)
     out[:dim] = v
@@ -63,7 +67,13 @@ class System:
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
         self.domain = (lo, hi)
-        self.cell_list = CellList(Grid.covering(lo, hi, self.scheme.radius, dim))
+        grid = Grid.covering(lo, hi, self.scheme.radius, dim)
+        if grid.n_cells > MAX_CELLS:
+            from .case import CaseError
+
+            raise CaseError(f"dp: {dp!r} with a domain of {np.round(hi - lo, 6).tolist()} m needs {grid.n_cells:.3g} "
+                            f"cells, more than {MAX_CELLS:.0e}; use a larger dp")
+        self.cell_list = CellList(grid)
         self.bulk_neighbours = self._bulk_neighbours()
         self.n_escaped = 0
         self.escaped_ids: list[int] = []
@@ -71,7 +81,22 @@ class System:
         self.total_mass0 = float(self.particles.mass.sum())
 
     # -- construction -----------------------------------------------------------------------
+    def _guard_size(self) -> None:
+        """Refuse, before allocating, a case whose particles or cells would not fit in memory."""
+        from .case import CaseError
+
+        case, dim, dp = self.case, self.dim, self.dp
+        vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
+        for w in case.walls:
+            lo, hi = w.outer_bounds(dp, self.layers, headroom=0.0)
+            vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
+        n = vol / dp**dim
+        if n > MAX_PARTICLES:
+            raise CaseError(f"dp: {dp!r} gives about {n:.3g} particles, more than {MAX_PARTICLES:.0e} "
+                            f"(about {n * 400 / 2**30:.3g} GiB); use a larger dp")
+
     def _make_particles(self) -> ParticleSet:
+        self._guard_size()
         case, dim, dp = self.case, self.dim, self.dp
         eos = self.scheme.eos
         g = case.g_norm

@@ -1,0 +1,126 @@
+"""The pre-flight check: is a case sound before it runs, and what will the run cost?
+
+It reports particle counts per kind; the neighbours in the kernel support of a particle in the
+bulk (self included), against the minimum-resolution rule of 5 / 21 / 57 in 1D / 2D / 3D;
+particles closer than half a spacing (overlaps, e.g. fluid placed on walls); fluid outside the
+domain or inside a wall; the Mach number of the expected largest speed (sqrt(2 g H) for a
+collapsing column, or the largest initial speed) against c0, which must stay <= 0.1 for the
+density to vary by about 1 %; and the expected time step, number of steps, run time (from the
+throughput measured on this case, on this machine) and memory.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .neighbours import neighbour_lists
+from .particles import FLUID
+from .system import System
+
+MIN_NEIGHBOURS = {1: 5, 2: 21, 3: 57}
+MAX_MACH = 0.1
+
+
+@dataclass
+class Report:
+    lines: list[str] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)
+    numbers: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+    def text(self) -> str:
+        out = list(self.lines)
+        out += [f"REFUSED: {p}" for p in self.problems] or ["sound: ready to run"]
+        return "\n".join(out)
+
+
+def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = True) -> Report:
+    case, ps = system.case, system.particles
+    dim, dp = case.dim, case.dp
+    r = Report()
+    n_fluid = int(np.sum(ps.kind == FLUID))
+    n_wall = ps.n - n_fluid
+    r.numbers.update(n_fluid=n_fluid, n_wall=n_wall)
+    r.lines.append(f"case {case.name!r}: {dim}D, dp = {dp:g} m, h = {case.h:g} m ({case.h_over_dp:g} dp), "
+                   f"kernel {case.kernel}, {case.integrator}")
+    r.lines.append(f"particles: {n_fluid} fluid, {n_wall} wall ({system.layers} layers), {ps.n} in all")
+
+    # resolution rule: neighbours within the support of a particle in the bulk, self included
+    nb = system.bulk_neighbours + 1
+    need = MIN_NEIGHBOURS[dim]
+    r.numbers["bulk_neighbours"] = nb
+    system.sort()
+    offs, nbrs = neighbour_lists(system.cell_list, ps.x, system.scheme.radius)
+    counts = np.diff(offs)[ps.kind == FLUID] + 1
+    r.lines.append(f"neighbours in the support: {nb} in the bulk (self included; the rule asks >= {need} in "
+                   f"{dim}D), median {int(np.median(counts)) if len(counts) else 0} over fluid particles")
+    if nb < need:
+        r.problems.append(f"too coarse: {nb} neighbours in the kernel support, fewer than {need} ({dim}D); "
+                          f"raise h_over_dp (now {case.h_over_dp:g}) or refine dp")
+
+    # overlaps: any two particles closer than dp / 2
+    offs_c, nbrs_c = neighbour_lists(system.cell_list, ps.x, 0.5 * dp)
+    n_close = int(np.diff(offs_c).astype(bool).sum())
+    if n_close:
+        i = int(np.nonzero(np.diff(offs_c))[0][0])
+        kinds = {int(ps.kind[i]), int(ps.kind[nbrs_c[offs_c[i]]])}
+        what = "a fluid block overlaps a wall" if kinds == {0, 1} else "shapes overlap"
+        r.problems.append(f"{what}: {n_close} particles lie within dp/2 of another, e.g. near "
+                          f"{np.round(ps.x[i, :dim], 4).tolist()}")
+    lo, hi = system.domain
+    x = ps.x[:, :dim]
+    outside = int(np.sum(np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)))
+    if outside:
+        r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
+    inside = 0
+    for w in case.walls:
+        inside += int(np.sum(w.penetrated(ps.x, dp) & (ps.kind == FLUID)))
+    if inside:
+        r.problems.append(f"{inside} fluid particles lie inside a wall")
+
+    # Mach number
+    c0 = case.sound_speed
+    v_col = math.sqrt(2 * case.g_norm * case.depth)
+    v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
+    v_exp = max(v_col, v_init)
+    mach = v_exp / c0
+    r.numbers.update(c0=c0, v_expected=v_exp, mach=mach)
+    r.lines.append(f"speed of sound c0 = {c0:.4g} m/s; expected largest speed {v_exp:.3g} m/s "
+                   f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}): Mach {mach:.3f}")
+    if mach > MAX_MACH:
+        r.problems.append(f"c0 = {c0:.4g} m/s is too slow for speeds of {v_exp:.3g} m/s (Mach {mach:.3f} > "
+                          f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= {v_exp / MAX_MACH:.4g}")
+
+    # cost
+    h = case.h
+    dt = case.cfl * min(h / (c0 + 0.0), math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
+    steps = math.ceil(case.t_end / dt)
+    mem = sum(a.nbytes for a in ps.fields.values()) * 2 + ps.n * 8 * 12 + system.cell_list.start.nbytes
+    r.numbers.update(dt=dt, steps=steps, memory_bytes=mem)
+    r.lines.append(f"time step about {dt:.3g} s -> about {steps} steps for t_end = {case.t_end:g} s")
+    if time_it and ps.n:
+        system.scheme.rates(ps, system.cell_list)  # compile / load from cache
+        k = max(1, min(20, int(2e6 / ps.n)))
+        t0 = time.perf_counter()
+        for _ in range(k):
+            system.rates(0.0)
+        us = (time.perf_counter() - t0) / k / ps.n * 1e6 * evaluations_per_step
+        est = us * 1e-6 * ps.n * steps
+        r.numbers.update(us_per_particle_step=us, run_s=est)
+        r.lines.append(f"measured here: {us:.3g} us per particle-step -> about {_duration(est)} of run time")
+    r.lines.append(f"memory for the particle data: about {mem / 2**20:.0f} MiB (plus about 150 MiB for Python and Numba)")
+    return r
+
+
+def _duration(s: float) -> str:
+    if s < 120:
+        return f"{s:.0f} s"
+    if s < 7200:
+        return f"{s / 60:.0f} min"
+    return f"{s / 3600:.1f} h"

@@ -1,0 +1,52 @@
+"""The pre-flight check refuses unsound cases with a message that says why."""
+import subprocess
+import sys
+
+import lisse
+from lisse.case import case_from_dict
+from lisse.check import preflight
+from lisse.simulation import Simulation
+
+
+def report(case):
+    sim = Simulation(case)
+    return preflight(sim.system, time_it=False)
+
+
+def test_builtin_cases_are_sound():
+    for name in lisse.BUILTIN:
+        r = report(lisse.builtin_case(name, dp=0.05))
+        assert r.ok, r.problems
+
+
+def test_too_coarse_is_refused():
+    r = report(lisse.builtin_case("hydrostatic", h_over_dp=1.0))
+    assert not r.ok
+    assert any("too coarse" in p and "21" in p for p in r.problems)
+    assert r.numbers["bulk_neighbours"] < 21
+
+
+def test_fluid_overlapping_a_wall_is_refused():
+    case = case_from_dict({"dim": 2, "dp": 0.05, "t_end": 0.1,
+                           "fluid": [{"box": {"lo": [-0.1, 0.0], "hi": [0.5, 0.5]}}],
+                           "wall": [{"tank": {"lo": [0.0, 0.0], "hi": [1.0, 1.0]}}]})
+    r = report(case)
+    assert not r.ok
+    assert any("overlaps a wall" in p for p in r.problems), r.problems
+
+
+def test_slow_sound_is_refused():
+    r = report(lisse.builtin_case("dam-break", dp=0.05, coef_sound=5.0))
+    assert any("Mach" in p for p in r.problems)
+
+
+def test_run_refuses_unless_forced(tmp_path):
+    args = [sys.executable, "-m", "lisse", "run", "hydrostatic", "--set", "h_over_dp=1.0", "--set", "dp=0.1",
+            "--set", "t_end=0.01", "--quiet"]
+    r = subprocess.run(args + ["--out", str(tmp_path / "a")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "too coarse" in r.stderr and "--force" in r.stderr
+    r = subprocess.run(args + ["--out", str(tmp_path / "b"), "--force"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([sys.executable, "-m", "lisse", "check", "dam-break", "--set", "dp=0.05"], capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0 and "sound" in r.stdout and "Mach" in r.stdout and "steps" in r.stdout
