@@ -79,13 +79,13 @@ class Case:
                 bad(name, v, "a finite number >= 0")
         if self.c0 is not None and not (math.isfinite(self.c0) and self.c0 > 0):
             bad("c0", self.c0, "a finite number > 0, or unset")
-        if self.kernel not in KERNELS:
+        if not isinstance(self.kernel, str) or self.kernel not in KERNELS:
             bad("kernel", self.kernel, ", ".join(sorted(KERNELS)))
-        if self.density not in DENSITY_MODELS:
+        if not isinstance(self.density, str) or self.density not in DENSITY_MODELS:
             bad("density", self.density, ", ".join(DENSITY_MODELS))
-        if self.boundary not in BOUNDARY_MODELS:
+        if not isinstance(self.boundary, str) or self.boundary not in BOUNDARY_MODELS:
             bad("boundary", self.boundary, ", ".join(BOUNDARY_MODELS))
-        if self.integrator not in INTEGRATORS:
+        if not isinstance(self.integrator, str) or self.integrator not in INTEGRATORS:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
         if not isinstance(self.frames, int) or self.frames < 1:
             bad("frames", self.frames, "an integer >= 1")

@@ -9,9 +9,13 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     gravity = [0.0, -9.81]
     kernel = "wendland_c2" # any scalar field of the Case (see case/model.py)
 
-    [[fluid]]              # one table per fluid block
+    [[fluid]]              # one table per fluid block, with one shape:
     box = { lo = [0.0, 0.0], hi = [1.0, 2.0] }
+    #   or circle = { centre = [0.5, 0.5], radius = 0.1 }   (a sphere in 3D)
+    #   or polygon = { vertices = [[0, 0], [1, 0], [0, 1]] }   (2D)
+    # minus = [{ circle = { centre = [0.5, 1.0], radius = 0.2 } }]   optional: cut these out
     velocity = [0.0, 0.0]  # optional [m/s]
+    hydrostatic = true     # optional; default: true for a block at rest
 
     [[wall]]               # one table per wall body
     tank = { lo = [0.0, 0.0], hi = [4.0, 3.0] }
@@ -29,8 +33,8 @@ import sys
 from dataclasses import MISSING, fields
 from pathlib import Path
 
-from ..geometry import Box, Tank
-from ..probes import ColumnHeight, SurgeFront, WallPressure
+from ..geometry import Box, Circle, Difference, Polygon, Tank
+from ..probes import ColumnHeight, MaxHeight, SurgeFront, WallPressure
 from .model import Case, CaseError, FluidBlock
 
 if sys.version_info >= (3, 11):
@@ -38,7 +42,8 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight}
+PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight,
+               "max_height": MaxHeight}
 _SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
                  "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
                  "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
@@ -90,6 +95,54 @@ def _box(where: str, value, dim: int, cls):
         raise CaseError(f"{where}: {e}") from None
 
 
+SHAPE_KEYS = ("box", "circle", "polygon")
+
+
+def _shape(where: str, t: dict, dim: int):
+    """The shape of a table holding exactly one of SHAPE_KEYS (and, for fluid, `minus`)."""
+    given = [k for k in SHAPE_KEYS if k in t]
+    if len(given) != 1:
+        raise CaseError(f"{where}: got {'no shape' if not given else ' and '.join(given)}; allowed: exactly one of "
+                        f"{', '.join(SHAPE_KEYS)}")
+    kind = given[0]
+    spec = t[kind]
+    w = f"{where}.{kind}"
+    try:
+        if kind == "box":
+            return _box(w, spec, dim, Box)
+        if kind == "circle":
+            c = _table(w, spec, {"centre", "radius"})
+            for k in ("centre", "radius"):
+                if k not in c:
+                    raise CaseError(f"{w}.{k}: missing; a circle needs centre and radius")
+            if dim == 1:
+                raise CaseError(f"{w}: a circle needs dim 2 or 3, the case has dim 1")
+            return Circle(_vector(f"{w}.centre", c["centre"], dim), _typed(f"{w}.radius", c["radius"], float))
+        c = _table(w, spec, {"vertices"})
+        if dim != 2:
+            raise CaseError(f"{w}: a polygon needs dim 2, the case has dim {dim}")
+        verts = c.get("vertices")
+        if not isinstance(verts, list) or len(verts) < 3:
+            raise CaseError(f"{w}.vertices: got {verts!r}; allowed: a list of at least 3 [x, y] points")
+        return Polygon(tuple(_vector(f"{w}.vertices[{k}]", v, 2) for k, v in enumerate(verts)))
+    except ValueError as e:
+        if isinstance(e, CaseError):
+            raise
+        raise CaseError(f"{w}: {e}") from None
+
+
+def _shape_toml(shape) -> str:
+    if isinstance(shape, Box):
+        return f"box = {{ lo = {_fmt(shape.lo)}, hi = {_fmt(shape.hi)} }}"
+    if isinstance(shape, Circle):
+        return f"circle = {{ centre = {_fmt(shape.centre)}, radius = {_fmt(float(shape.radius))} }}"
+    if isinstance(shape, Polygon):
+        return f"polygon = {{ vertices = {_fmt([list(v) for v in shape.vertices])} }}"
+    if isinstance(shape, Difference):
+        return _shape_toml(shape.base) + "\nminus = [" + ", ".join("{ " + _shape_toml(m) + " }" for m in shape.minus) + "]"
+    raise TypeError(f"no TOML form for {shape!r}")
+
+
 def _list_of_tables(data: dict, key: str) -> list:
     v = data.get(key, [])
     if not isinstance(v, list) or not all(isinstance(t, dict) for t in v):
@@ -99,7 +152,7 @@ def _list_of_tables(data: dict, key: str) -> list:
 
 def _probe(where: str, t: dict, dim: int):
     kind = t.get("kind")
-    if kind not in PROBE_KINDS:
+    if not isinstance(kind, str) or kind not in PROBE_KINDS:
         raise CaseError(f"{where}.kind: got {kind!r}; allowed: {', '.join(PROBE_KINDS)}")
     cls = PROBE_KINDS[kind]
     spec = {f.name: f for f in fields(cls) if f.name != "unit"}
@@ -145,14 +198,20 @@ def case_from_dict(data: dict, source: str = "case") -> Case:
     fluids = []
     for k, t in enumerate(_list_of_tables(data, "fluid")):
         where = f"fluid[{k}]"
-        _table(where, t, {"box", "velocity", "hydrostatic"})
-        if "box" not in t:
-            raise CaseError(f"{where}.box: missing; a fluid block needs a box = {{ lo = [...], hi = [...] }}")
+        _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic"})
+        shape = _shape(where, t, dim)
+        if "minus" in t:
+            m = t["minus"]
+            if not isinstance(m, list) or not m or not all(isinstance(x, dict) for x in m):
+                raise CaseError(f"{where}.minus: got {m!r}; allowed: a list of shape tables")
+            minus = tuple(_shape(f"{where}.minus[{k}]", _table(f"{where}.minus[{k}]", x, set(SHAPE_KEYS)), dim)
+                          for k, x in enumerate(m))
+            shape = Difference(shape, minus)
         vel = _vector(f"{where}.velocity", t["velocity"], dim) if "velocity" in t else ()
         hyd = t.get("hydrostatic", not any(vel))
         if not isinstance(hyd, bool):
             raise CaseError(f"{where}.hydrostatic: got {hyd!r}; allowed: true or false")
-        fluids.append(FluidBlock(_box(f"{where}.box", t["box"], dim, Box), vel, hyd))
+        fluids.append(FluidBlock(shape, vel, hyd))
     walls = []
     for k, t in enumerate(_list_of_tables(data, "wall")):
         where = f"wall[{k}]"
@@ -211,7 +270,7 @@ def case_to_toml(case: Case) -> str:
         note = "" if v != defaults.get(name) else "  # default"
         lines.append(f"{name} = {_fmt(v)}{note}")
     for b in case.fluids:
-        lines += ["", "[[fluid]]", f"box = {{ lo = {_fmt(b.shape.lo)}, hi = {_fmt(b.shape.hi)} }}"]
+        lines += ["", "[[fluid]]", _shape_toml(b.shape)]
         if b.velocity:
             lines.append(f"velocity = {_fmt(b.velocity)}")
         if b.hydrostatic != (not any(b.velocity)):

@@ -1,8 +1,8 @@
 """The built-in cases, by name: each module gives DESCRIPTION and build() -> Case."""
 from ..case import CaseError
-from . import dam_break, hydrostatic
+from . import dam_break, drop_splash, hydrostatic
 
-BUILTIN = {"hydrostatic": hydrostatic, "dam-break": dam_break}
+BUILTIN = {"hydrostatic": hydrostatic, "dam-break": dam_break, "drop-splash": drop_splash}
 
 
 def builtin_case(name: str, **overrides):

@@ -31,3 +31,6 @@ class Box:
     def contains(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x)[:, : self.dim]
         return np.all((x >= np.asarray(self.lo)) & (x <= np.asarray(self.hi)), axis=1)
+
+    def bounds(self):
+        return np.asarray(self.lo, dtype=float), np.asarray(self.hi, dtype=float)

@@ -1,0 +1,145 @@
+"""Shapes beyond the box: circles (2D) and spheres (3D), polygons (2D), unions and differences.
+
+Every shape answers `contains(points)` (a boolean per point) and `bounds()`; `fill(dp)` keeps
+the cell-centred lattice points of the bounding box that lie inside, so every shape is filled on
+the same lattice as the boxes and tanks it meets.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .box import Box
+from .lattice import lattice
+
+
+class Shape:
+    dim: int
+
+    def contains(self, x: np.ndarray) -> np.ndarray:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - interface
+        raise NotImplementedError
+
+    def fill(self, dp: float) -> np.ndarray:
+        lo, hi = self.bounds()
+        # a lattice aligned with the global one (points at (k + 1/2) dp), covering the bounds
+        lo = np.floor(lo / dp) * dp
+        hi = np.ceil(hi / dp) * dp
+        pts = lattice(lo, hi, dp)
+        return pts[self.contains(pts)] if len(pts) else pts
+
+    @property
+    def lo(self):
+        return tuple(self.bounds()[0])
+
+    @property
+    def hi(self):
+        return tuple(self.bounds()[1])
+
+
+@dataclass(frozen=True)
+class Circle(Shape):
+    """A disk (2D) or ball (3D) of `radius` [m] about `centre` [m]."""
+
+    centre: tuple
+    radius: float
+
+    def __post_init__(self):
+        if not self.radius > 0:
+            raise ValueError(f"radius must be > 0, got {self.radius!r}")
+        if len(self.centre) not in (2, 3):
+            raise ValueError(f"centre must have 2 or 3 coordinates, got {self.centre!r}")
+
+    @property
+    def dim(self) -> int:
+        return len(self.centre)
+
+    def contains(self, x):
+        x = np.asarray(x)[:, : self.dim]
+        return np.sum((x - np.asarray(self.centre)) ** 2, axis=1) < self.radius**2
+
+    def bounds(self):
+        c = np.asarray(self.centre, dtype=float)
+        return c - self.radius, c + self.radius
+
+
+@dataclass(frozen=True)
+class Polygon(Shape):
+    """A simple polygon (2D) with `vertices` [(x, y), ...] [m], inside by the even-odd rule."""
+
+    vertices: tuple
+
+    def __post_init__(self):
+        v = np.asarray(self.vertices, dtype=float)
+        if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3:
+            raise ValueError(f"a polygon needs at least 3 vertices (x, y), got {self.vertices!r}")
+
+    dim = 2
+
+    def contains(self, x):
+        x = np.asarray(x)[:, :2]
+        v = np.asarray(self.vertices, dtype=float)
+        inside = np.zeros(len(x), dtype=bool)
+        px, py = x[:, 0], x[:, 1]
+        for (x1, y1), (x2, y2) in zip(v, np.roll(v, -1, axis=0)):
+            crosses = (y1 > py) != (y2 > py)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                xc = x1 + (py - y1) * (x2 - x1) / (y2 - y1)
+            inside ^= crosses & (px < xc)
+        return inside
+
+    def bounds(self):
+        v = np.asarray(self.vertices, dtype=float)
+        return v.min(axis=0), v.max(axis=0)
+
+
+@dataclass(frozen=True)
+class Union(Shape):
+    """Points inside any of `parts`."""
+
+    parts: tuple
+
+    @property
+    def dim(self) -> int:
+        return self.parts[0].dim
+
+    def contains(self, x):
+        return np.any([_contains(p, x) for p in self.parts], axis=0)
+
+    def bounds(self):
+        b = [_bounds(p) for p in self.parts]
+        return np.min([l for l, _ in b], axis=0), np.max([h for _, h in b], axis=0)
+
+
+@dataclass(frozen=True)
+class Difference(Shape):
+    """Points inside `base` and outside every one of `minus`."""
+
+    base: object
+    minus: tuple
+
+    @property
+    def dim(self) -> int:
+        return self.base.dim
+
+    def contains(self, x):
+        keep = _contains(self.base, x)
+        for m in self.minus:
+            keep &= ~_contains(m, x)
+        return keep
+
+    def bounds(self):
+        return _bounds(self.base)
+
+
+def _contains(shape, x):
+    return shape.contains(x)
+
+
+def _bounds(shape):
+    if isinstance(shape, Box):
+        return np.asarray(shape.lo, dtype=float), np.asarray(shape.hi, dtype=float)
+    return shape.bounds()
