@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .neighbours import neighbour_lists
+from .geometry import Tank
 from .particles import FLUID
 from .system import System
 
@@ -80,7 +81,8 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
         r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
     inside = 0
     for w in case.walls:
-        inside += int(np.sum(w.penetrated(ps.x, dp) & (ps.kind == FLUID)))
+        hit = w.penetrated(ps.x, dp) if isinstance(w, Tank) else w.contains(ps.x)
+        inside += int(np.sum(hit & (ps.kind == FLUID)))
     if inside:
         r.problems.append(f"{inside} fluid particles lie inside a wall")
 

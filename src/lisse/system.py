@@ -12,7 +12,7 @@ from numba import njit
 
 from .boundaries import DynamicBoundary
 from .case import Case
-from .geometry import lattice
+from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
 from .particles import FLUID, WALL, ParticleSet
@@ -88,8 +88,11 @@ class System:
         case, dim, dp = self.case, self.dim, self.dp
         vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
         for w in case.walls:
-            lo, hi = w.outer_bounds(dp, self.layers, headroom=0.0)
-            vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
+            if isinstance(w, Tank):
+                lo, hi = w.outer_bounds(dp, self.layers, headroom=0.0)
+                vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
+            else:
+                vol += float(np.prod(np.subtract(w.hi, w.lo)))
         n = vol / dp**dim
         if n > MAX_PARTICLES:
             raise CaseError(f"dp: {dp!r} gives about {n:.3g} particles, more than {MAX_PARTICLES:.0e} "
@@ -116,7 +119,7 @@ class System:
             if b.hydrostatic:
                 blocks.append(b.shape)
         for w in case.walls:
-            pts = w.fill(dp, self.layers)
+            pts = w.fill(dp, self.layers) if isinstance(w, Tank) else w.fill(dp)
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
@@ -135,11 +138,12 @@ class System:
 
     def _domain(self):
         dim = self.dim
-        if self.case.walls:
-            bounds = [w.outer_bounds(self.dp, self.layers) for w in self.case.walls]
+        tanks = [w for w in self.case.walls if isinstance(w, Tank)]
+        if tanks:
+            bounds = [w.outer_bounds(self.dp, self.layers) for w in tanks]
             lo = np.min([b[0] for b in bounds], axis=0)
             hi = np.max([b[1] for b in bounds], axis=0)
-        else:
+        else:  # no tank: the particles' box, padded
             x = self.particles.x[:, :dim]
             pad = 2 * self.scheme.radius
             lo, hi = x.min(axis=0) - pad, x.max(axis=0) + pad
@@ -189,7 +193,7 @@ class System:
         ps = self.particles
         fluid = ps.kind == FLUID
         for w in self.case.walls:
-            hit = fluid & w.penetrated(ps.x, self.dp)
+            hit = fluid & (w.penetrated(ps.x, self.dp) if isinstance(w, Tank) else w.contains(ps.x))
             if hit.any():
                 self.crossed_ids.update(int(i) for i in ps.id[hit])
 

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, fields, replace
 from typing import Any
 
-from ..geometry import Box, Tank
+from ..geometry import Box, Shape, Tank
 from ..integrators import INTEGRATORS
 from ..kernels import KERNELS
 
@@ -38,7 +38,7 @@ class Case:
     dp: float  # particle spacing [m]
     t_end: float  # simulated time [s]
     fluids: tuple  # FluidBlock, ...
-    walls: tuple = ()  # Tank, ...
+    walls: tuple = ()  # Tank or a solid shape (Box, Circle, Polygon, ...) filled with wall particles
     description: str = ""
     rho0: float = 1000.0  # reference density [kg/m^3]
     gravity: tuple = (0.0, -9.81)  # [m/s^2]
@@ -101,8 +101,8 @@ class Case:
             if b.shape.dim != self.dim:
                 bad(f"fluids[{k}]", b.shape, f"a {self.dim}D shape")
         for k, w in enumerate(self.walls):
-            if not isinstance(w, Tank) or w.dim != self.dim:
-                bad(f"walls[{k}]", w, f"a {self.dim}D Tank")
+            if not isinstance(w, (Tank, Box, Shape)) or w.dim != self.dim:
+                bad(f"walls[{k}]", w, f"a {self.dim}D Tank or solid shape")
         if self.c0 is None and self.g_norm == 0:
             bad("c0", None, "a speed of sound when there is no gravity")
 

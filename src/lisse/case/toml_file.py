@@ -17,8 +17,10 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     velocity = [0.0, 0.0]  # optional [m/s]
     hydrostatic = true     # optional; default: true for a block at rest
 
-    [[wall]]               # one table per wall body
+    [[wall]]               # one table per wall body: a tank (open top, layers to fill the kernel)
     tank = { lo = [0.0, 0.0], hi = [4.0, 3.0] }
+    [[wall]]               # or a solid shape filled with wall particles (an obstacle)
+    box = { lo = [2.0, 0.0], hi = [2.2, 0.3] }
 
     [[probe]]              # kind = "wall_pressure" | "surge_front" | "column_height"
     kind = "surge_front"
@@ -215,10 +217,13 @@ def case_from_dict(data: dict, source: str = "case") -> Case:
     walls = []
     for k, t in enumerate(_list_of_tables(data, "wall")):
         where = f"wall[{k}]"
-        _table(where, t, {"tank"})
-        if "tank" not in t:
-            raise CaseError(f"{where}.tank: missing; a wall body needs tank = {{ lo = [...], hi = [...] }}")
-        walls.append(_box(f"{where}.tank", t["tank"], dim, Tank))
+        _table(where, t, {"tank"} | set(SHAPE_KEYS))
+        if "tank" in t:
+            if any(k in t for k in SHAPE_KEYS):
+                raise CaseError(f"{where}: got a tank and a shape; allowed: one of tank, {', '.join(SHAPE_KEYS)}")
+            walls.append(_box(f"{where}.tank", t["tank"], dim, Tank))
+        else:
+            walls.append(_shape(where, t, dim))
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
     names = [p.name for p in probes]
     if len(set(names)) != len(names):
@@ -276,7 +281,8 @@ def case_to_toml(case: Case) -> str:
         if b.hydrostatic != (not any(b.velocity)):
             lines.append(f"hydrostatic = {_fmt(b.hydrostatic)}")
     for w in case.walls:
-        lines += ["", "[[wall]]", f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)} }}"]
+        body = f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)} }}" if isinstance(w, Tank) else _shape_toml(w)
+        lines += ["", "[[wall]]", body]
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
         lines += ["", "[[probe]]", f'kind = "{kind}"']
