@@ -11,7 +11,7 @@ from pathlib import Path
 
 from . import __version__
 from .case import CaseError, case_to_toml, load_case, parse_override
-from .cases import BUILTIN, builtin_case
+from .cases import BUILTIN, builtin_case, description
 from .errors import RunStopped
 
 
@@ -121,8 +121,8 @@ def main(argv=None) -> int:
             if args.show:
                 print(case_to_toml(builtin_case(args.show)), end="")
                 return 0
-            for name, mod in BUILTIN.items():
-                print(f"{name:14s} {mod.DESCRIPTION}")
+            for name in BUILTIN:
+                print(f"{name:14s} {description(name)}")
             return 0
     except CaseError as e:
         print(f"lisse: error: {e}", file=sys.stderr)

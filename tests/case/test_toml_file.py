@@ -8,11 +8,12 @@ import pytest
 import lisse
 from lisse.case import CaseError, case_from_dict, load_case
 
-EXAMPLE = Path(__file__).parents[2] / "docs" / "examples" / "dam_break.toml"
+EXAMPLE = Path(lisse.__file__).parent / "cases" / "dam-break.toml"
 
 
-def test_example_equals_the_builtin_case():
+def test_builtin_file_loads():
     assert load_case(EXAMPLE) == lisse.builtin_case("dam-break")
+    assert load_case(EXAMPLE).name == "dam-break"
 
 
 BASE = {"dim": 2, "dp": 0.1, "t_end": 0.1, "fluid": [{"box": {"lo": [0, 0], "hi": [1, 1]}}],
