@@ -14,12 +14,18 @@ import math
 import numpy as np
 
 import lisse
-from lisse.case import parse_override
+from lisse.case import apply_overrides
 from lisse.validate import dam_break_front_error
 
 
+def run(name, threads, sets):
+    from lisse.simulation import Simulation
+
+    return Simulation(apply_overrides(lisse.builtin_case(name), sets), threads=threads).run(progress=False)
+
+
 def hydrostatic(threads, overrides):
-    r = lisse.run("hydrostatic", threads=threads, **overrides)
+    r = run("hydrostatic", threads, overrides)
     t, p = r.probes["t"], r.probes["bottom"]
     t_end = r.summary["t_end"]
     mean = float(p[t >= t_end - 1.0].mean())
@@ -31,7 +37,7 @@ def hydrostatic(threads, overrides):
 
 
 def dam_break(threads, overrides):
-    r = lisse.run("dam-break", threads=threads, **overrides)
+    r = run("dam-break", threads, overrides)
     e = dam_break_front_error(r.probes["t"], r.probes["front"])
     return {"front_rms_rel": e["rms_rel"], "front_mean_rel": e["mean_rel"],
             "front_Z": dict(zip(np.round(e["T"], 2).tolist(), np.round(e["Z_sim"], 3).tolist())), **pick(r.summary)}
@@ -49,7 +55,7 @@ def main():
     ap.add_argument("--case", choices=["hydrostatic", "dam-break"], action="append")
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
-    overrides = dict(parse_override(s) for s in a.set)
+    overrides = a.set
     for name in a.case or ["hydrostatic", "dam-break"]:
         fn = hydrostatic if name == "hydrostatic" else dam_break
         print(name, json.dumps(fn(a.threads, overrides)), flush=True)

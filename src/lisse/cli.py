@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from . import __version__
-from .case import CaseError, case_to_toml, load_case, parse_override
+from .case import CaseError, apply_overrides, case_to_toml, load_case
 from .cases import BUILTIN, builtin_case, description
 from .errors import RunStopped
 
@@ -24,7 +24,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("case", help="name of a built-in case (see `lisse cases`) or path to a .toml case file")
     r.add_argument("--out", help="run folder (default: runs/NAME)")
     r.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a case field, e.g. --set dp=0.01 --set t_end=0.5")
+                   help="override a case field, e.g. --set dp=0.01 --set t_end=0.5 --set fluid.0.velocity=[1,0]")
     r.add_argument("--threads", type=int, default=None, help="threads for the compiled loops (default: all cores)")
     r.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
     r.add_argument("--overwrite", action="store_true", help="replace an existing run folder")
@@ -42,11 +42,8 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _case(args):
-    overrides = dict(parse_override(s) for s in args.set)
-    if args.case.endswith(".toml") or Path(args.case).is_file():
-        case = load_case(args.case)
-        return case.with_overrides(**overrides) if overrides else case
-    return builtin_case(args.case, **overrides)
+    case = load_case(args.case) if args.case.endswith(".toml") or Path(args.case).is_file() else builtin_case(args.case)
+    return apply_overrides(case, args.set) if args.set else case
 
 
 def _check(args) -> int:
@@ -133,6 +130,9 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("lisse: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into `head` and the like
+        sys.stderr.close()
+        return 0
     return 1
 
 

@@ -156,7 +156,7 @@ class System:
         pts = lattice([-k * self.dp] * self.dim, [k * self.dp] * self.dim, self.dp)
         centre = pts[np.argmin(np.sum(pts**2, axis=1))]
         d2 = np.sum((pts - centre) ** 2, axis=1)
-        return int(np.sum(d2 < r * r) - 1)
+        return int(np.sum(d2 < r * r * (1 - 1e-9)) - 1)  # lattice points exactly at r (W = 0) excluded
 
     # -- what the integrator calls ------------------------------------------------------------
     def sort(self) -> None:

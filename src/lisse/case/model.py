@@ -131,28 +131,5 @@ class Case:
         known = {f.name for f in fields(self)}
         for k in values:
             if k not in known:
-                raise CaseError(f"{k}: unknown case field; allowed: {', '.join(sorted(OVERRIDABLE))}")
+                raise CaseError(f"{k}: unknown case field; allowed: {', '.join(sorted(known))}")
         return replace(self, **values)
-
-
-# Fields that `lisse run NAME --set key=value` accepts, with the type each value is read as.
-OVERRIDABLE = {
-    "dp": float, "t_end": float, "kernel": str, "coef_sound": float, "c0": float, "alpha": float,
-    "cfl": float, "h_over_dp": float, "delta": float, "density": str, "integrator": str,
-    "boundary": str, "rho0": float, "frames": int, "probe_every": float, "checkpoint_every": float,
-}
-
-
-def parse_override(text: str) -> tuple[str, Any]:
-    """'key=value' -> (key, typed value); CaseError naming the key and value if it is wrong."""
-    if "=" not in text:
-        raise CaseError(f"--set: expected key=value, got {text!r}")
-    key, raw = (s.strip() for s in text.split("=", 1))
-    if key not in OVERRIDABLE:
-        raise CaseError(f"--set {key}: unknown field; allowed: {', '.join(sorted(OVERRIDABLE))}")
-    typ = OVERRIDABLE[key]
-    try:
-        value = typ(raw)
-    except ValueError:
-        raise CaseError(f"--set {key}: {raw!r} is not a valid {typ.__name__}") from None
-    return key, value

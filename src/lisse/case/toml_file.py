@@ -292,3 +292,45 @@ def case_to_toml(case: Case) -> str:
                 continue
             lines.append(f"{f.name} = {_fmt(v)}")
     return "\n".join(lines) + "\n"
+
+
+def _parse_value(raw: str):
+    """A --set value: a TOML value (number, string in quotes, list, true/false), else the text."""
+    try:
+        return tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        return raw
+
+
+def apply_overrides(case: Case, pairs) -> Case:
+    """The case with `key=value` overrides applied: key is a field (`dp`) or a dotted path into
+    the case file's tables (`fluid.0.velocity`, `wall.0.tank.hi`, `probe.1.band_dp`); the result
+    is validated like a case file."""
+    data = tomllib.loads(case_to_toml(case))
+    for text in pairs:
+        if "=" not in text:
+            raise CaseError(f"--set: expected key=value, got {text!r}")
+        key, raw = (x.strip() for x in text.split("=", 1))
+        parts = key.split(".")
+        node = data
+        for k, part in enumerate(parts):
+            last = k == len(parts) - 1
+            where = ".".join(parts[: k + 1])
+            if isinstance(node, list):
+                if not part.isdigit() or int(part) >= len(node):
+                    raise CaseError(f"--set {key}: {where!r} is not an existing entry (the case has {len(node)})")
+                idx = int(part)
+                if last:
+                    node[idx] = _parse_value(raw)
+                else:
+                    node = node[idx]
+            elif isinstance(node, dict):
+                if last:
+                    node[part] = _parse_value(raw)
+                elif part in node:
+                    node = node[part]
+                else:
+                    raise CaseError(f"--set {key}: {where!r} is not in the case")
+            else:
+                raise CaseError(f"--set {key}: {'.'.join(parts[:k])!r} holds a value, not a table")
+    return case_from_dict(data, source=case.name)
