@@ -7,7 +7,7 @@ the whole case consistently.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import MISSING, dataclass, field, fields, replace
 from typing import Any
 
 from ..geometry import Box, Shape, Tank
@@ -31,31 +31,36 @@ class FluidBlock:
     hydrostatic: bool = True  # start with the hydrostatic density of a still column
 
 
+def opt(default=MISSING, unit="-", doc=""):
+    """A case field with its unit and meaning: the schema that docs/reference.md is made from."""
+    return field(default=default, metadata={"unit": unit, "doc": doc})
+
+
 @dataclass(frozen=True)
 class Case:
-    name: str
-    dim: int
-    dp: float  # particle spacing [m]
-    t_end: float  # simulated time [s]
-    fluids: tuple  # FluidBlock, ...
-    walls: tuple = ()  # Tank or a solid shape (Box, Circle, Polygon, ...) filled with wall particles
-    description: str = ""
-    rho0: float = 1000.0  # reference density [kg/m^3]
-    gravity: tuple = (0.0, -9.81)  # [m/s^2]
-    coef_sound: float = 20.0  # c0 = coef_sound * sqrt(|g| H), H the deepest fluid block [-]
-    c0: float | None = None  # speed of sound [m/s]; overrides coef_sound when given
-    kernel: str = "wendland_c2"
-    h_over_dp: float = 1.5  # smoothing length h = h_over_dp * dp [-]
-    density: str = "continuity"
-    alpha: float = 0.02  # artificial viscosity [-]
-    delta: float = 0.1  # delta-SPH density diffusion; 0 switches it off [-]
-    boundary: str = "dynamic"
-    integrator: str = "leapfrog"
-    cfl: float = 0.2  # [-]
-    probes: tuple = ()
-    frames: int = 50  # output frames over the run (besides the initial one)
-    probe_every: float | None = None  # probe sampling interval [s]; default t_end / 300
-    checkpoint_every: float | None = None  # checkpoint interval [s]; default t_end / 10
+    name: str = opt(unit="", doc="the case's name (run folders and summaries use it)")
+    dim: int = opt(unit="", doc="number of space dimensions: 1, 2 or 3")
+    dp: float = opt(unit="m", doc="particle spacing: every shape is filled on a lattice of this spacing")
+    t_end: float = opt(unit="s", doc="simulated time")
+    fluids: tuple = opt(unit="", doc="fluid blocks ([[fluid]] tables): a shape, an initial velocity, hydrostatic start")
+    walls: tuple = opt((), "", "wall bodies ([[wall]] tables): tanks with an open top, or solid shapes")
+    description: str = opt("", "", "one line saying what the case shows")
+    rho0: float = opt(1000.0, "kg/m^3", "reference density of the fluid")
+    gravity: tuple = opt((0.0, -9.81), "m/s^2", "gravity vector (dim components)")
+    coef_sound: float = opt(20.0, "-", "c0 = coef_sound * sqrt(|g| H), H the height of the deepest fluid block")
+    c0: float | None = opt(None, "m/s", "speed of sound; overrides coef_sound when given")
+    kernel: str = opt("wendland_c2", "", "smoothing kernel: " + ", ".join(sorted(KERNELS)))
+    h_over_dp: float = opt(1.5, "-", "smoothing length h = h_over_dp * dp")
+    density: str = opt("continuity", "", "density model: " + ", ".join(DENSITY_MODELS))
+    alpha: float = opt(0.02, "-", "Monaghan artificial viscosity coefficient")
+    delta: float = opt(0.1, "-", "delta-SPH density diffusion (Fourtakas hydrostatic correction); 0 switches it off")
+    boundary: str = opt("dynamic", "", "wall treatment: " + ", ".join(BOUNDARY_MODELS))
+    integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
+    cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
+    probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")
+    frames: int = opt(50, "", "output frames over the run, besides the initial one")
+    probe_every: float | None = opt(None, "s", "probe sampling interval; default t_end / 300")
+    checkpoint_every: float | None = opt(None, "s", "checkpoint interval; default t_end / 10")
 
     def __post_init__(self):
         self.validate()

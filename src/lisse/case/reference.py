@@ -1,0 +1,62 @@
+"""The case reference (docs/reference.md), made from the schema so it cannot drift:
+
+    python -m lisse.case.reference > docs/reference.md
+"""
+from __future__ import annotations
+
+import dataclasses
+import inspect
+
+from ..geometry import Box, Circle, Polygon, Tank
+from .model import Case
+from .toml_file import PROBE_KINDS
+
+
+def _default(f) -> str:
+    if f.default is dataclasses.MISSING:
+        return "required"
+    if f.default is None:
+        return "unset"
+    v = list(f.default) if isinstance(f.default, tuple) else f.default
+    return f"`{v!r}`".replace("'", '"')
+
+
+def _first_paragraph(obj) -> str:
+    doc = inspect.getdoc(obj) or ""
+    return " ".join(doc.split("\n\n")[0].split())
+
+
+def reference_markdown() -> str:
+    out = ["# Case reference", "",
+           "Every option of a case, its default and unit. Case files (TOML) and the Python API "
+           "(`lisse.Case(...)`) take the same names. Made from the schema by "
+           "`python -m lisse.case.reference`; a test checks that this page matches it.", "",
+           "## Case fields", "", "| field | default | unit | meaning |", "|---|---|---|---|"]
+    toml_names = {"fluids": "fluid", "walls": "wall", "probes": "probe"}
+    for f in dataclasses.fields(Case):
+        name = toml_names.get(f.name, f.name)
+        unit = f.metadata.get("unit", "") or ""
+        doc = f.metadata.get("doc", "").replace("|", "\\|")
+        out.append(f"| `{name}` | {_default(f)} | {unit} | {doc} |")
+    out += ["", "## Shapes", "",
+            "A `[[fluid]]` table holds one shape key (and optionally `minus = [ {shape}, ... ]` to cut "
+            "shapes out, `velocity = [...]`, `hydrostatic = true|false`); a `[[wall]]` table holds "
+            "`tank = {lo, hi}` or one shape key (a solid obstacle).", "",
+            "| key | fields | meaning |", "|---|---|---|",
+            f"| `box` | `lo`, `hi` [m] | {_first_paragraph(Box)} |",
+            f"| `circle` | `centre` [m], `radius` [m] | {_first_paragraph(Circle)} |",
+            f"| `polygon` | `vertices` [[x, y], ...] [m] | {_first_paragraph(Polygon)} |",
+            f"| `tank` (walls only) | `lo`, `hi` [m] | {_first_paragraph(inspect.getmodule(Tank))} |",
+            "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
+    for kind, cls in PROBE_KINDS.items():
+        out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]
+        for f in dataclasses.fields(cls):
+            if f.name == "unit":
+                continue
+            out.append(f"| `{f.name}` | {_default(f)} |")
+        out.append("")
+    return "\n".join(out).rstrip() + "\n"
+
+
+if __name__ == "__main__":
+    print(reference_markdown(), end="")
