@@ -30,3 +30,15 @@ def test_same_results_from_toml_and_python():
         assert np.array_equal(a.probes[k], b.probes[k])
     pa, pb = a.system.particles, b.system.particles
     assert np.array_equal(pa.x[pa.by_id()], pb.x[pb.by_id()])
+
+
+def test_tutorial_case_toml_equals_python():
+    toml = lisse.load_case(EXAMPLES / "dam_break_obstacle.toml")
+    py = runpy.run_path(str(EXAMPLES / "dam_break_obstacle.py"))["case"]
+    assert toml == py
+    from lisse.check import preflight
+
+    sim = Simulation(toml.with_overrides(dp=0.04, t_end=0.02))
+    assert preflight(sim.system, time_it=False).ok
+    res = sim.run(progress=False)
+    assert res.summary["n_escaped"] == 0 and np.all(np.isfinite(res.probes["p_front"]))
