@@ -7,7 +7,7 @@ from __future__ import annotations
 import dataclasses
 import inspect
 
-from ..geometry import Box, Circle, Polygon, Tank
+from ..geometry import Box, Circle, Cylinder, Polygon, StlSolid, Tank
 from .model import Case
 from .toml_file import PROBE_KINDS
 
@@ -46,6 +46,8 @@ def reference_markdown() -> str:
             f"| `box` | `lo`, `hi` [m] | {_first_paragraph(Box)} |",
             f"| `circle` | `centre` [m], `radius` [m] | {_first_paragraph(Circle)} |",
             f"| `polygon` | `vertices` [[x, y], ...] [m] | {_first_paragraph(Polygon)} |",
+            f"| `cylinder` | `p0`, `p1` [m], `radius` [m] | {_first_paragraph(Cylinder)} |",
+            f"| `stl` | `file` (relative to the case file) | {_first_paragraph(StlSolid)} |",
             f"| `tank` (walls only) | `lo`, `hi` [m] | {_first_paragraph(inspect.getmodule(Tank))} |",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():

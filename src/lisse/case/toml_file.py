@@ -13,6 +13,8 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     box = { lo = [0.0, 0.0], hi = [1.0, 2.0] }
     #   or circle = { centre = [0.5, 0.5], radius = 0.1 }   (a sphere in 3D)
     #   or polygon = { vertices = [[0, 0], [1, 0], [0, 1]] }   (2D)
+    #   or cylinder = { p0 = [...], p1 = [...], radius = 0.1 }  (the axis from p0 to p1)
+    #   or stl = { file = "part.stl" }   (3D, a closed mesh; relative to the case file)
     # minus = [{ circle = { centre = [0.5, 1.0], radius = 0.2 } }]   optional: cut these out
     velocity = [0.0, 0.0]  # optional [m/s]
     hydrostatic = true     # optional; default: true for a block at rest
@@ -35,7 +37,7 @@ import sys
 from dataclasses import MISSING, fields
 from pathlib import Path
 
-from ..geometry import Box, Circle, Difference, Polygon, Tank
+from ..geometry import Box, Circle, Cylinder, Difference, Polygon, StlSolid, Tank
 from ..probes import ColumnHeight, MaxHeight, SurgeFront, WallPressure
 from .model import Case, CaseError, FluidBlock
 
@@ -97,10 +99,10 @@ def _box(where: str, value, dim: int, cls):
         raise CaseError(f"{where}: {e}") from None
 
 
-SHAPE_KEYS = ("box", "circle", "polygon")
+SHAPE_KEYS = ("box", "circle", "polygon", "cylinder", "stl")
 
 
-def _shape(where: str, t: dict, dim: int):
+def _shape(where: str, t: dict, dim: int, base: Path = Path(".")):
     """The shape of a table holding exactly one of SHAPE_KEYS (and, for fluid, `minus`)."""
     given = [k for k in SHAPE_KEYS if k in t]
     if len(given) != 1:
@@ -120,6 +122,22 @@ def _shape(where: str, t: dict, dim: int):
             if dim == 1:
                 raise CaseError(f"{w}: a circle needs dim 2 or 3, the case has dim 1")
             return Circle(_vector(f"{w}.centre", c["centre"], dim), _typed(f"{w}.radius", c["radius"], float))
+        if kind == "cylinder":
+            c = _table(w, spec, {"p0", "p1", "radius"})
+            for k in ("p0", "p1", "radius"):
+                if k not in c:
+                    raise CaseError(f"{w}.{k}: missing; a cylinder needs p0, p1 and radius")
+            return Cylinder(_vector(f"{w}.p0", c["p0"], dim), _vector(f"{w}.p1", c["p1"], dim),
+                            _typed(f"{w}.radius", c["radius"], float))
+        if kind == "stl":
+            c = _table(w, spec, {"file"})
+            if dim != 3:
+                raise CaseError(f"{w}: an STL solid needs dim 3, the case has dim {dim}")
+            f = Path(_typed(f"{w}.file", c.get("file"), str))
+            f = f if f.is_absolute() else base / f
+            if not f.is_file():
+                raise CaseError(f"{w}.file: {str(f)!r} is not a readable file")
+            return StlSolid(str(f))
         c = _table(w, spec, {"vertices"})
         if dim != 2:
             raise CaseError(f"{w}: a polygon needs dim 2, the case has dim {dim}")
@@ -140,6 +158,11 @@ def _shape_toml(shape) -> str:
         return f"circle = {{ centre = {_fmt(shape.centre)}, radius = {_fmt(float(shape.radius))} }}"
     if isinstance(shape, Polygon):
         return f"polygon = {{ vertices = {_fmt([list(v) for v in shape.vertices])} }}"
+    if isinstance(shape, Cylinder):
+        return (f"cylinder = {{ p0 = {_fmt(shape.p0)}, p1 = {_fmt(shape.p1)}, "
+                f"radius = {_fmt(float(shape.radius))} }}")
+    if isinstance(shape, StlSolid):
+        return f"stl = {{ file = {_fmt(str(Path(shape.path).resolve()))} }}"
     if isinstance(shape, Difference):
         return _shape_toml(shape.base) + "\nminus = [" + ", ".join("{ " + _shape_toml(m) + " }" for m in shape.minus) + "]"
     raise TypeError(f"no TOML form for {shape!r}")
@@ -179,8 +202,10 @@ def _probe(where: str, t: dict, dim: int):
     return cls(**args)
 
 
-def case_from_dict(data: dict, source: str = "case") -> Case:
-    """The Case described by a parsed TOML document (see the module docstring)."""
+def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -> Case:
+    """The Case described by a parsed TOML document (see the module docstring); files it names
+    (STL meshes) are found relative to `base` (the case file's folder)."""
+    base = Path(base) if base is not None else Path(".")
     unknown = set(data) - _TOP
     if unknown:
         k = sorted(unknown)[0]
@@ -201,12 +226,12 @@ def case_from_dict(data: dict, source: str = "case") -> Case:
     for k, t in enumerate(_list_of_tables(data, "fluid")):
         where = f"fluid[{k}]"
         _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic"})
-        shape = _shape(where, t, dim)
+        shape = _shape(where, t, dim, base)
         if "minus" in t:
             m = t["minus"]
             if not isinstance(m, list) or not m or not all(isinstance(x, dict) for x in m):
                 raise CaseError(f"{where}.minus: got {m!r}; allowed: a list of shape tables")
-            minus = tuple(_shape(f"{where}.minus[{k}]", _table(f"{where}.minus[{k}]", x, set(SHAPE_KEYS)), dim)
+            minus = tuple(_shape(f"{where}.minus[{k}]", _table(f"{where}.minus[{k}]", x, set(SHAPE_KEYS)), dim, base)
                           for k, x in enumerate(m))
             shape = Difference(shape, minus)
         vel = _vector(f"{where}.velocity", t["velocity"], dim) if "velocity" in t else ()
@@ -223,7 +248,7 @@ def case_from_dict(data: dict, source: str = "case") -> Case:
                 raise CaseError(f"{where}: got a tank and a shape; allowed: one of tank, {', '.join(SHAPE_KEYS)}")
             walls.append(_box(f"{where}.tank", t["tank"], dim, Tank))
         else:
-            walls.append(_shape(where, t, dim))
+            walls.append(_shape(where, t, dim, base))
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
     names = [p.name for p in probes]
     if len(set(names)) != len(names):
@@ -244,7 +269,7 @@ def load_case(path) -> Case:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise CaseError(f"{path}: not valid TOML: {e}") from None
-    return case_from_dict(data, source=str(path))
+    return case_from_dict(data, source=str(path), base=path.parent)
 
 
 def _fmt(v) -> str:

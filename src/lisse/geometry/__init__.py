@@ -1,8 +1,10 @@
 """Geometry: shapes filled with particles at spacing dp (box, circle/sphere, polygon, union,
 difference) and tanks of wall particles."""
 from .box import Box
-from .shapes import Circle, Difference, Polygon, Shape, Union
+from .shapes import Circle, Cylinder, Difference, Polygon, Shape, Union
+from .stl import StlSolid, read_stl
 from .lattice import lattice
 from .tank import Tank
 
-__all__ = ["Box", "Circle", "Difference", "Polygon", "Shape", "Tank", "Union", "lattice"]
+__all__ = ["Box", "Circle", "Cylinder", "Difference", "Polygon", "Shape", "StlSolid", "Tank", "Union", "lattice",
+           "read_stl"]

@@ -143,3 +143,39 @@ def _bounds(shape):
     if isinstance(shape, Box):
         return np.asarray(shape.lo, dtype=float), np.asarray(shape.hi, dtype=float)
     return shape.bounds()
+
+
+@dataclass(frozen=True)
+class Cylinder(Shape):
+    """Points within `radius` [m] of the segment from `p0` to `p1` [m], between its end planes
+    (a cylinder in 3D, a rectangle along the segment in 2D)."""
+
+    p0: tuple
+    p1: tuple
+    radius: float
+
+    def __post_init__(self):
+        if len(self.p0) != len(self.p1) or len(self.p0) not in (2, 3):
+            raise ValueError(f"p0 and p1 need 2 or 3 coordinates each, got {self.p0!r}, {self.p1!r}")
+        if not self.radius > 0:
+            raise ValueError(f"radius must be > 0, got {self.radius!r}")
+        if np.allclose(self.p0, self.p1):
+            raise ValueError("p0 and p1 must differ")
+
+    @property
+    def dim(self) -> int:
+        return len(self.p0)
+
+    def contains(self, x):
+        x = np.asarray(x)[:, : self.dim]
+        a, b = np.asarray(self.p0, float), np.asarray(self.p1, float)
+        axis = b - a
+        length = np.linalg.norm(axis)
+        axis /= length
+        s = (x - a) @ axis
+        radial = np.linalg.norm((x - a) - np.outer(s, axis), axis=1)
+        return (s >= 0) & (s <= length) & (radial < self.radius)
+
+    def bounds(self):
+        a, b = np.asarray(self.p0, float), np.asarray(self.p1, float)
+        return np.minimum(a, b) - self.radius, np.maximum(a, b) + self.radius
