@@ -124,10 +124,12 @@ def test_unstable_case_stops_with_a_diagnostic(tmp_path):
     fields, meta, _ = read_checkpoint(out / "last_good.h5")
     assert meta["t"] < report["t"]
     assert np.all(np.isfinite(fields["x"])) and np.all(np.isfinite(fields["rho"]))
-    # through the command line: exit code 3, no traceback
-    r = subprocess.run([sys.executable, "-m", "lisse", "run", "hydrostatic", "--set", "dp=0.0667", "--set", "t_end=2",
-                        "--set", "c0=1.5", "--out", str(tmp_path / "cli"), "--quiet"], capture_output=True, text=True,
-                       timeout=600)
+    # through the command line: the pre-flight check refuses it (Mach number); forced, it blows up
+    args = [sys.executable, "-m", "lisse", "run", "hydrostatic", "--set", "dp=0.0667", "--set", "t_end=2",
+            "--set", "c0=1.5", "--out", str(tmp_path / "cli"), "--quiet"]
+    r = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 2 and "Mach" in r.stderr
+    r = subprocess.run(args + ["--force"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 3 and "Traceback" not in r.stderr and "blew up" in r.stderr
 
 

@@ -74,6 +74,10 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
         what = "a fluid block overlaps a wall" if kinds == {0, 1} else "shapes overlap"
         r.problems.append(f"{what}: {n_close} particles lie within dp/2 of another, e.g. near "
                           f"{np.round(ps.x[i, :dim], 4).tolist()}")
+    for k, w in enumerate(case.walls):
+        if isinstance(w, Tank) and w.layers is not None and w.layers < system.layers:
+            r.problems.append(f"walls[{k}]: {w.layers} layers of wall particles are thinner than the kernel support "
+                              f"({system.layers} needed): fluid would feel through the wall")
     lo, hi = system.domain
     x = ps.x[:, :dim]
     outside = int(np.sum(np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)))

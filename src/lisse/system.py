@@ -89,7 +89,7 @@ class System:
         vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
         for w in case.walls:
             if isinstance(w, Tank):
-                lo, hi = w.outer_bounds(dp, self.layers, headroom=0.0)
+                lo, hi = w.outer_bounds(dp, w.layers or self.layers, headroom=0.0)
                 vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
             else:
                 vol += float(np.prod(np.subtract(w.hi, w.lo)))
@@ -119,7 +119,7 @@ class System:
             if b.hydrostatic:
                 blocks.append(b.shape)
         for w in case.walls:
-            pts = w.fill(dp, self.layers) if isinstance(w, Tank) else w.fill(dp)
+            pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
@@ -140,7 +140,7 @@ class System:
         dim = self.dim
         tanks = [w for w in self.case.walls if isinstance(w, Tank)]
         if tanks:
-            bounds = [w.outer_bounds(self.dp, self.layers) for w in tanks]
+            bounds = [w.outer_bounds(self.dp, w.layers or self.layers) for w in tanks]
             lo = np.min([b[0] for b in bounds], axis=0)
             hi = np.max([b[1] for b in bounds], axis=0)
         else:  # no tank: the particles' box, padded

@@ -48,7 +48,7 @@ def reference_markdown() -> str:
             f"| `polygon` | `vertices` [[x, y], ...] [m] | {_first_paragraph(Polygon)} |",
             f"| `cylinder` | `p0`, `p1` [m], `radius` [m] | {_first_paragraph(Cylinder)} |",
             f"| `stl` | `file` (relative to the case file) | {_first_paragraph(StlSolid)} |",
-            f"| `tank` (walls only) | `lo`, `hi` [m] | {_first_paragraph(inspect.getmodule(Tank))} |",
+            f"| `tank` (walls only) | `lo`, `hi` [m], `layers` (optional) | {_first_paragraph(inspect.getmodule(Tank))} |",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():
         out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]

@@ -20,7 +20,7 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     hydrostatic = true     # optional; default: true for a block at rest
 
     [[wall]]               # one table per wall body: a tank (open top, layers to fill the kernel)
-    tank = { lo = [0.0, 0.0], hi = [4.0, 3.0] }
+    tank = { lo = [0.0, 0.0], hi = [4.0, 3.0] }   # optional: layers = 4
     [[wall]]               # or a solid shape filled with wall particles (an obstacle)
     box = { lo = [2.0, 0.0], hi = [2.2, 0.3] }
 
@@ -246,7 +246,16 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
         if "tank" in t:
             if any(k in t for k in SHAPE_KEYS):
                 raise CaseError(f"{where}: got a tank and a shape; allowed: one of tank, {', '.join(SHAPE_KEYS)}")
-            walls.append(_box(f"{where}.tank", t["tank"], dim, Tank))
+            tk = t["tank"]
+            layers = None
+            if isinstance(tk, dict) and "layers" in tk:
+                tk = dict(tk)
+                layers = _typed(f"{where}.tank.layers", tk.pop("layers"), int)
+            tank = _box(f"{where}.tank", tk, dim, Tank)
+            try:
+                walls.append(Tank(tank.lo, tank.hi, layers) if layers is not None else tank)
+            except ValueError as e:
+                raise CaseError(f"{where}.tank: {e}") from None
         else:
             walls.append(_shape(where, t, dim, base))
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
@@ -306,7 +315,8 @@ def case_to_toml(case: Case) -> str:
         if b.hydrostatic != (not any(b.velocity)):
             lines.append(f"hydrostatic = {_fmt(b.hydrostatic)}")
     for w in case.walls:
-        body = f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)} }}" if isinstance(w, Tank) else _shape_toml(w)
+        extra = f", layers = {w.layers}" if isinstance(w, Tank) and w.layers is not None else ""
+        body = f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)}{extra} }}" if isinstance(w, Tank) else _shape_toml(w)
         lines += ["", "[[wall]]", body]
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))

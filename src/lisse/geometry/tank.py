@@ -18,6 +18,14 @@ from .lattice import lattice
 class Tank:
     lo: tuple  # lower corner of the interior [m]
     hi: tuple  # upper corner of the interior; the top (last axis) is open [m]
+    layers: int | None = None  # layers of wall particles; default: enough to fill the kernel support
+
+    def __post_init__(self):
+        if len(self.lo) != len(self.hi) or any(not (b > a) for a, b in zip(self.lo, self.hi)):
+            raise ValueError(f"tank: each hi must exceed lo, got lo={self.lo!r} hi={self.hi!r}")
+        if self.layers is not None and (isinstance(self.layers, bool) or not isinstance(self.layers, int)
+                                        or self.layers < 1):
+            raise ValueError(f"tank: layers must be an integer >= 1, got {self.layers!r}")
 
     @property
     def dim(self) -> int:
