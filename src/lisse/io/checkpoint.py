@@ -9,22 +9,18 @@ It is written to a temporary file beside the target, flushed, fsynced and rename
 from __future__ import annotations
 
 import json
-import os
-import tempfile
-from pathlib import Path
 
 import h5py
 import numpy as np
+
+from .atomic import replacing
 
 FORMAT = "lisse-checkpoint-1"
 
 
 def write_checkpoint(path, fields: dict[str, np.ndarray], meta: dict, arrays: dict[str, np.ndarray]) -> None:
     """Write `fields` (particle arrays), `meta` (JSON-able) and extra `arrays` to `path` atomically."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    with replacing(path) as tmp:
         with h5py.File(tmp, "w") as f:
             f.attrs["format"] = FORMAT
             f.attrs["meta"] = json.dumps(meta)
@@ -35,15 +31,6 @@ def write_checkpoint(path, fields: dict[str, np.ndarray], meta: dict, arrays: di
             for name, a in arrays.items():
                 g2.create_dataset(name, data=np.asarray(a))
             f.flush()
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
 
 
 def read_checkpoint(path) -> tuple[dict[str, np.ndarray], dict, dict[str, np.ndarray]]:
