@@ -17,6 +17,7 @@ from lisse.io.checkpoint import read_checkpoint
 from lisse.simulation import Simulation
 
 SMALL = dict(dp=1 / 15, t_end=0.4, checkpoint_every=0.1, frames=8)
+LONG = dict(dp=1 / 15, t_end=3.0, checkpoint_every=0.1, frames=8)  # long enough to be killed mid-run
 
 
 def final_fields(folder):
@@ -79,7 +80,14 @@ def cli(*args, **kw):
 
 
 def sets():
-    return [a for k, v in SMALL.items() for a in ("--set", f"{k}={v}")]
+    return [a for k, v in LONG.items() for a in ("--set", f"{k}={v}")]
+
+
+@pytest.fixture(scope="module")
+def unbroken_long(tmp_path_factory):
+    out = tmp_path_factory.mktemp("unbroken_long") / "run"
+    Simulation(lisse.builtin_case("hydrostatic", **LONG)).run(out)
+    return out
 
 
 def wait_for(path, proc, timeout=300):
@@ -91,11 +99,10 @@ def wait_for(path, proc, timeout=300):
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
-def test_killed_run_resumes_to_the_same_state(unbroken, tmp_path, sig):
+def test_killed_run_resumes_to_the_same_state(unbroken_long, tmp_path, sig):
     out = tmp_path / "run"
     p = cli("run", "hydrostatic", *sets(), "--out", str(out), "--quiet", "--threads", "1")
     wait_for(out / "checkpoint.h5", p)
-    time.sleep(0.3)
     p.send_signal(sig)
     _, err = p.communicate(timeout=300)
     if sig == signal.SIGTERM:
@@ -104,12 +111,12 @@ def test_killed_run_resumes_to_the_same_state(unbroken, tmp_path, sig):
     else:
         assert p.returncode == -signal.SIGKILL
     meta = read_checkpoint(out / "checkpoint.h5")[1]
-    assert meta["t"] < SMALL["t_end"]
+    assert meta["t"] < LONG["t_end"]
     r = subprocess.run([sys.executable, "-m", "lisse", "run", "hydrostatic", *sets(), "--out", str(out), "--quiet",
                         "--resume"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
-    assert_same_state(final_fields(out), final_fields(unbroken))
-    assert lisse.load_run(out).summary["steps"] == lisse.load_run(unbroken).summary["steps"]
+    assert_same_state(final_fields(out), final_fields(unbroken_long))
+    assert lisse.load_run(out).summary["steps"] == lisse.load_run(unbroken_long).summary["steps"]
 
 
 def test_unstable_case_stops_with_a_diagnostic(tmp_path):

@@ -178,7 +178,8 @@ class Simulation:
                 raise CaseError(f"--resume: no checkpoint in {str(out_path)!r}; start the run without --resume")
             self.restore(ck)
         try:
-            return self._loop(out_path, recorder, writer)
+            with _Signals() as signals:
+                return self._loop(out_path, recorder, writer, signals)
         except OSError as e:
             if e.errno in (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES):
                 raise OutputError(f"cannot write the run folder {str(out_path)!r}: {e.strerror} "
@@ -186,7 +187,7 @@ class Simulation:
                                   f"{str(out_path / 'checkpoint.h5')!r} is kept") from None
             raise
 
-    def _loop(self, out_path, recorder, writer) -> Result:
+    def _loop(self, out_path, recorder, writer, signals) -> Result:
         case, system = self.case, self.system
         for cb in self.callbacks:
             cb.start(self)
@@ -196,33 +197,32 @@ class Simulation:
         good = self._snapshot() if health.check(system.particles, case.rho0) is None else None
         t_wall0 = time.perf_counter()
         t_first = None
-        with _Signals() as signals:
-            while self.t < case.t_end * (1 - 1e-12):
-                system.begin_step()
-                dt = self.integrator.step(system, self.t, case.t_end - self.t)
-                self.dt = dt
-                self.t += dt
-                self.step += 1
-                if self.dt_first is None:
-                    self.dt_first = dt
-                if self.t < case.t_end * (1 - 1e-12):  # the last step is cut to end at t_end
-                    self.dt_min = min(self.dt_min, dt)
-                self.dt_max = max(self.dt_max, dt)
-                if t_first is None:
-                    t_first = time.perf_counter()
-                report = health.check(system.particles, case.rho0)
-                if report is None and not (dt >= 1e-6 * self.dt_first or self.t >= case.t_end * (1 - 1e-12)):
-                    report = {"cause": f"time step {dt:.3g} s fell below 1e-6 of the first step's {self.dt_first:.3g} s",
-                              "n_bad": 0, "particles": []}
-                if report is not None:
-                    self._blow_up(out_path, report, good)
-                if self.step % GOOD_STATE_EVERY == 0:
-                    good = self._snapshot()
-                self._loop_s_now = time.perf_counter() - t_wall0
-                for cb in self.callbacks:
-                    cb.after_step(self)
-                if signals.received is not None:
-                    self._interrupted(out_path, signals.received)
+        while self.t < case.t_end * (1 - 1e-12):
+            system.begin_step()
+            dt = self.integrator.step(system, self.t, case.t_end - self.t)
+            self.dt = dt
+            self.t += dt
+            self.step += 1
+            if self.dt_first is None:
+                self.dt_first = dt
+            if self.t < case.t_end * (1 - 1e-12):  # the last step is cut to end at t_end
+                self.dt_min = min(self.dt_min, dt)
+            self.dt_max = max(self.dt_max, dt)
+            if t_first is None:
+                t_first = time.perf_counter()
+            report = health.check(system.particles, case.rho0)
+            if report is None and not (dt >= 1e-6 * self.dt_first or self.t >= case.t_end * (1 - 1e-12)):
+                report = {"cause": f"time step {dt:.3g} s fell below 1e-6 of the first step's {self.dt_first:.3g} s",
+                          "n_bad": 0, "particles": []}
+            if report is not None:
+                self._blow_up(out_path, report, good)
+            if self.step % GOOD_STATE_EVERY == 0:
+                good = self._snapshot()
+            self._loop_s_now = time.perf_counter() - t_wall0
+            for cb in self.callbacks:
+                cb.after_step(self)
+            if signals.received is not None:
+                self._interrupted(out_path, signals.received)
         t_wall1 = time.perf_counter()
         self._loop_s_now = t_wall1 - t_wall0
         for cb in self.callbacks:
