@@ -105,7 +105,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
 
     # cost
     h = case.h
-    dt = case.cfl * min(h / (c0 + 0.0), math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
+    dt = case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)  # at rest
     steps = math.ceil(case.t_end / dt)
     mem = sum(a.nbytes for a in ps.fields.values()) * 2 + ps.n * 8 * 12 + system.cell_list.start.nbytes
     r.numbers.update(dt=dt, steps=steps, memory_bytes=mem)

@@ -200,9 +200,7 @@ class System:
     def refresh(self) -> None:
         """Sort by cell and update pressures from densities, for probes and output."""
         self.sort()
-        n = self.particles.n
-        self.scheme._buffers(n)
-        self.scheme.eos.state(self.particles.rho, self.scheme.p, self.scheme.c)
+        self.scheme.update_pressure(self.particles)
 
     @property
     def n_fluid(self) -> int:

@@ -179,6 +179,11 @@ class WCSPH:
             self.vol = np.zeros(n)
             self._n = n
 
+    def update_pressure(self, ps) -> None:
+        """Pressure and sound speed of every particle from its density (for probes and output)."""
+        self._buffers(ps.n)
+        self.eos.state(ps.rho, self.p, self.c)
+
     def rates(self, ps, cl: CellList):
         """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max."""
         self._buffers(ps.n)
