@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from lisse.kernels import KERNELS, get_kernel
+from lisse.kernels.dispatch import SHAPES
 
 _XG, _WG = np.polynomial.legendre.leggauss(48)
 
@@ -68,11 +69,9 @@ def test_unknown_kernel_names_the_allowed_ones():
         get_kernel("wendland")
 
 
-@pytest.mark.parametrize("code", range(9))
+@pytest.mark.parametrize("code", range(len(SHAPES)))
 def test_gradient_factor_is_derivative_over_q(code):
     """The compiled loops use f'(q)/q; it must equal f'(q) / q, and stay finite at q = 0."""
-    from lisse.kernels.dispatch import SHAPES
-
     _, df, dfq = SHAPES[code]
     for q in np.linspace(1e-3, 3.2, 200):
         assert dfq(q) * q == pytest.approx(df(q), rel=1e-9, abs=1e-12)

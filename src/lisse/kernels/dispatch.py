@@ -21,7 +21,6 @@ SHAPES = (
     (quintic.f, quintic.df, quintic.dfq),
     (wendland.c2_f, wendland.c2_df, wendland.c2_dfq),
     (wendland.c4_f, wendland.c4_df, wendland.c4_dfq),
-    (wendland.c2_f_1d, wendland.c2_df_1d, wendland.c2_dfq_1d),
     (wendland.c4_f_1d, wendland.c4_df_1d, wendland.c4_dfq_1d),
 )
 
@@ -49,8 +48,6 @@ def shape_f(code, q):
         return wendland.c2_f(q)
     if code == 6:
         return wendland.c4_f(q)
-    if code == 7:
-        return wendland.c2_f_1d(q)
     return wendland.c4_f_1d(q)
 
 
@@ -70,8 +67,6 @@ def shape_df(code, q):
         return wendland.c2_df(q)
     if code == 6:
         return wendland.c4_df(q)
-    if code == 7:
-        return wendland.c2_df_1d(q)
     return wendland.c4_df_1d(q)
 
 
@@ -92,6 +87,4 @@ def shape_dfq(code, q):
         return wendland.c2_dfq(q)
     if code == 6:
         return wendland.c4_dfq(q)
-    if code == 7:
-        return wendland.c2_dfq_1d(q)
     return wendland.c4_dfq_1d(q)

@@ -2,7 +2,8 @@
 
 With s = q / 2 (s < 1):
 C2, 2D and 3D: f = (1 - s)^4 (4 s + 1) = (1 - q/2)^4 (2 q + 1), sigma = 7/(4 pi), 21/(16 pi).
-C2, 1D:        f = (1 - s)^3 (3 s + 1),                           sigma = 5/8.
+C2, 1D:        f = (1 - s)^3 (3 s + 1),                           sigma = 5/8
+               (the same function as Lucy's kernel: lucy.py serves both).
 C4, 2D and 3D: f = (1 - s)^6 (35/3 s^2 + 6 s + 1),                sigma = 9/(4 pi), 495/(256 pi).
 C4, 1D:        f = (1 - s)^5 (8 s^2 + 5 s + 1),                   sigma = 3/4.
 The 1D functions differ from the 2D/3D ones (positive definiteness depends on dimension), so
@@ -12,6 +13,7 @@ import math
 
 from numba import njit
 
+from . import lucy
 from .base import Kernel
 
 
@@ -30,23 +32,6 @@ def c2_df(q):
     if q < 2.0:
         t = 1.0 - 0.5 * q
         return -5.0 * q * t * t * t
-    return 0.0
-
-
-@njit(cache=True, inline="always")
-def c2_f_1d(q):
-    if q < 2.0:
-        t = 1.0 - 0.5 * q
-        return t * t * t * (1.5 * q + 1.0)
-    return 0.0
-
-
-@njit(cache=True, inline="always")
-def c2_df_1d(q):
-    # d/dq (1 - q/2)^3 (1.5 q + 1) = -3 q (1 - q/2)^2
-    if q < 2.0:
-        t = 1.0 - 0.5 * q
-        return -3.0 * q * t * t
     return 0.0
 
 
@@ -101,15 +86,6 @@ def c2_dfq(q):
 
 
 @njit(cache=True, inline="always")
-def c2_dfq_1d(q):
-    """f'(q) / q = -3 (1 - q/2)^2."""
-    if q < 2.0:
-        t = 1.0 - 0.5 * q
-        return -3.0 * t * t
-    return 0.0
-
-
-@njit(cache=True, inline="always")
 def c4_dfq(q):
     """f'(q) / q = -14/3 (1 - q/2)^5 (5 q/2 + 1)."""
     if q < 2.0:
@@ -131,6 +107,6 @@ def c4_dfq_1d(q):
 
 
 WENDLAND_C2 = Kernel("wendland_c2", 2.0, c2_f, c2_df, (5.0 / 8.0, 7.0 / (4.0 * math.pi), 21.0 / (16.0 * math.pi)),
-                     "Wendland 1995; Dehnen & Aly 2012 table 1", c2_f_1d, c2_df_1d)
+                     "Wendland 1995; Dehnen & Aly 2012 table 1", lucy.f, lucy.df)
 WENDLAND_C4 = Kernel("wendland_c4", 2.0, c4_f, c4_df, (3.0 / 4.0, 9.0 / (4.0 * math.pi), 495.0 / (256.0 * math.pi)),
                      "Wendland 1995; Dehnen & Aly 2012 table 1", c4_f_1d, c4_df_1d)
