@@ -14,7 +14,6 @@ from numba import njit, prange
 
 FLUID = np.int8(0)
 WALL = np.int8(1)
-KIND_NAMES = {int(FLUID): "fluid", int(WALL): "wall"}
 
 
 @njit(cache=True, parallel=True)

@@ -92,6 +92,7 @@ class Simulation:
         self.dt_min = np.inf
         self.dt_max = 0.0
         self.loop_s_before = 0.0  # time-loop wall time of earlier sessions (resumed runs)
+        self._loop_s_now = 0.0  # time-loop wall time of this session so far
         self.callbacks = []
 
     # -- state ------------------------------------------------------------------------------
@@ -102,7 +103,7 @@ class Simulation:
             "t": self.t, "step": self.step, "dt": self.dt, "dt_first": self.dt_first,
             "dt_min": self.dt_min if np.isfinite(self.dt_min) else None, "dt_max": self.dt_max,
             "integrator": self.integrator.state(), "n_escaped": s.n_escaped,
-            "loop_s": self.loop_s_before + getattr(self, "_loop_s_now", 0.0),
+            "loop_s": self.loop_s_before + self._loop_s_now,
             "callbacks": {type(cb).__name__: cb.state() for cb in self.callbacks},
         }
 

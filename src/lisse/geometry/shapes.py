@@ -10,7 +10,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .box import Box
 from .lattice import lattice
 
 
@@ -107,10 +106,10 @@ class Union(Shape):
         return self.parts[0].dim
 
     def contains(self, x):
-        return np.any([_contains(p, x) for p in self.parts], axis=0)
+        return np.any([p.contains(x) for p in self.parts], axis=0)
 
     def bounds(self):
-        b = [_bounds(p) for p in self.parts]
+        b = [p.bounds() for p in self.parts]
         return np.min([l for l, _ in b], axis=0), np.max([h for _, h in b], axis=0)
 
 
@@ -126,23 +125,13 @@ class Difference(Shape):
         return self.base.dim
 
     def contains(self, x):
-        keep = _contains(self.base, x)
+        keep = self.base.contains(x)
         for m in self.minus:
-            keep &= ~_contains(m, x)
+            keep &= ~m.contains(x)
         return keep
 
     def bounds(self):
-        return _bounds(self.base)
-
-
-def _contains(shape, x):
-    return shape.contains(x)
-
-
-def _bounds(shape):
-    if isinstance(shape, Box):
-        return np.asarray(shape.lo, dtype=float), np.asarray(shape.hi, dtype=float)
-    return shape.bounds()
+        return self.base.bounds()
 
 
 @dataclass(frozen=True)

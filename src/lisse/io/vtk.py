@@ -6,7 +6,6 @@ headers, little-endian, no compression), which ParaView, VisIt and meshio read.
 from __future__ import annotations
 
 import base64
-import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -81,5 +80,3 @@ def read_vtu(path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     data = {el.get("Name"): _decode(el) for el in piece.find("PointData")}
     return points, data
 
-
-assert sys.byteorder in ("little", "big")
