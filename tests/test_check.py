@@ -56,8 +56,8 @@ def test_thin_tank_walls_are_refused():
     case = case_from_dict({"dim": 2, "dp": 0.05, "t_end": 0.1,
                            "fluid": [{"box": {"lo": [0.0, 0.0], "hi": [0.5, 0.5]}}],
                            "wall": [{"tank": {"lo": [0.0, 0.0], "hi": [1.0, 1.0], "layers": 1}}]})
-    assert case.walls[0].layers == 1
+    assert case.walls[0].body.layers == 1
     r = report(case)
     assert any("thinner than the kernel support" in p for p in r.problems), r.problems
-    thick = report(case.with_overrides(walls=(type(case.walls[0])((0.0, 0.0), (1.0, 1.0), 4),)))
+    thick = report(case.with_overrides(walls=(type(case.walls[0].body)((0.0, 0.0), (1.0, 1.0), 4),)))
     assert thick.ok

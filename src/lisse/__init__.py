@@ -6,7 +6,7 @@
 """
 __version__ = "0.1.0"
 
-from .case import Case, CaseError, FluidBlock, load_case  # noqa: E402
+from .case import Case, CaseError, FluidBlock, Wall, load_case  # noqa: E402
 from .cases import BUILTIN, builtin_case  # noqa: E402
 from .io import load_run  # noqa: E402
 from .simulation import Result, Simulation  # noqa: E402
@@ -18,4 +18,4 @@ def run(name: str, out=None, threads=None, progress=False, **overrides) -> Resul
 
 
 __all__ = ["BUILTIN", "Case", "CaseError", "FluidBlock", "Result", "Simulation", "builtin_case", "load_case", "load_run",
-           "run"]
+           "run", "Wall"]

@@ -15,6 +15,9 @@ import numpy as np
 from .io import write_probes_csv, write_pvd, write_vtu
 
 
+SCALAR_NAMES = {"T": "temperature", "e": "energy"}
+
+
 class Callback:
     """Each callback may carry state that a checkpoint saves (`state`) and a resume restores."""
 
@@ -64,10 +67,11 @@ class FrameWriter(Callback):
         ps = system.particles
         order = ps.by_id()
         name = f"particles_{len(self.entries):04d}.vtu"
-        write_vtu(self.out / name, ps.x[order, : system.dim], {
-            "velocity": ps.v[order], "density": ps.rho[order], "pressure": system.scheme.p[order],
-            "kind": ps.kind[order].astype(np.int32), "id": ps.id[order],
-        })
+        data = {"velocity": ps.v[order], "density": ps.rho[order], "pressure": system.scheme.p[order],
+                "kind": ps.kind[order].astype(np.int32), "id": ps.id[order]}
+        for f in system.scalars:  # temperature "T", specific internal energy "e"
+            data[SCALAR_NAMES.get(f, f)] = ps.fields[f][order]
+        write_vtu(self.out / name, ps.x[order, : system.dim], data)
         self.entries.append((sim.t, name))
         write_pvd(self.out / "particles.pvd", self.entries)
         self.io_s += time.perf_counter() - t0

@@ -74,7 +74,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
         what = "a fluid block overlaps a wall" if kinds == {0, 1} else "shapes overlap"
         r.problems.append(f"{what}: {n_close} particles lie within dp/2 of another, e.g. near "
                           f"{np.round(ps.x[i, :dim], 4).tolist()}")
-    for k, w in enumerate(case.walls):
+    for k, w in enumerate(wall.body for wall in case.walls):
         if isinstance(w, Tank) and w.layers is not None and w.layers < system.layers:
             r.problems.append(f"walls[{k}]: {w.layers} layers of wall particles are thinner than the kernel support "
                               f"({system.layers} needed): fluid would feel through the wall")
@@ -84,7 +84,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     if outside:
         r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
     inside = 0
-    for w in case.walls:
+    for w in (wall.body for wall in case.walls):
         hit = w.penetrated(ps.x, dp) if isinstance(w, Tank) else w.contains(ps.x)
         inside += int(np.sum(hit & (ps.kind == FLUID)))
     if inside:

@@ -28,13 +28,15 @@ def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
 
 
 CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite density",
-          4: "fluid density outside [0.5, 2] rho0"}
+          4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid)"}
 
 
-def check(ps, rho0: float) -> dict | None:
-    """None if every particle is sound, else a report: cause and the first offending particles."""
+def check(ps, rho0: float, bounds: tuple[float, float] | None = None) -> dict | None:
+    """None if every particle is sound, else a report: cause and the first offending particles.
+    bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid)."""
     flags = np.empty(ps.n, dtype=np.int8)
-    _bad_flags(ps.x, ps.v, ps.rho, ps.kind, 0.5 * rho0, 2.0 * rho0, flags)
+    lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
+    _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags)
     bad = np.nonzero(flags)[0]
     if len(bad) == 0:
         return None

@@ -82,7 +82,8 @@ class Simulation:
         self.case = case
         self.threads = set_threads(threads)
         self.system = System(case)
-        ts = AdaptiveTimeStep(cfl=case.cfl, h=case.h)
+        nu = max(case.nu if case.viscosity == "laminar" else 0.0, case.diffusivity)
+        ts = AdaptiveTimeStep(cfl=case.cfl, h=case.h, nu=nu)
         self.integrator = INTEGRATORS[case.integrator](ts)
         self.integrator.setup(self.system)
         self.t = 0.0
@@ -195,7 +196,7 @@ class Simulation:
         recorder.io_s = 0.0
         if writer is not None:
             writer.io_s = 0.0
-        good = self._snapshot() if health.check(system.particles, case.rho0) is None else None
+        good = self._snapshot() if health.check(system.particles, case.rho0, system.density_bounds()) is None else None
         t_wall0 = time.perf_counter()
         t_first = None
         while self.t < case.t_end * (1 - 1e-12):
@@ -211,7 +212,7 @@ class Simulation:
             self.dt_max = max(self.dt_max, dt)
             if t_first is None:
                 t_first = time.perf_counter()
-            report = health.check(system.particles, case.rho0)
+            report = health.check(system.particles, case.rho0, system.density_bounds())
             if report is None and not (dt >= 1e-6 * self.dt_first or self.t >= case.t_end * (1 - 1e-12)):
                 report = {"cause": f"time step {dt:.3g} s fell below 1e-6 of the first step's {self.dt_first:.3g} s",
                           "n_bad": 0, "particles": []}

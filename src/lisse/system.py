@@ -11,7 +11,9 @@ import numpy as np
 from numba import njit
 
 from .boundaries import DynamicBoundary
+from .boundaries.periodic import PeriodicImages
 from .case import Case
+from .case.flows import FLOWS
 from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
@@ -19,7 +21,8 @@ from .particles import FLUID, WALL, ParticleSet
 from .physics.density import Continuity, Summation
 from .physics.diffusion import DeltaSPH
 from .physics.eos import Tait
-from .physics.viscosity import ArtificialViscosity
+from .physics.conduction import HeatConduction, conduction_rates
+from .physics.viscosity import ArtificialViscosity, LaminarViscosity
 from .schemes.wcsph import WCSPH
 
 
@@ -53,20 +56,42 @@ class System:
         self.dim = dim = case.dim
         self.dp = dp = case.dp
         kernel = get_kernel(case.kernel)
-        eos = Tait(case.rho0, case.sound_speed)
-        self.scheme = WCSPH(
-            kernel=kernel, h=case.h, eos=eos, dim=dim, gravity=_vec3(case.gravity, dim),
-            viscosity=ArtificialViscosity(case.alpha),
-            diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
-            density=Summation() if case.density == "summation" else Continuity(),
-        )
+        laminar = LaminarViscosity(case.nu) if case.viscosity == "laminar" else None
+        if case.scheme == "gas":
+            from .schemes.gas import GasScheme
+
+            self.scheme = GasScheme(kernel=kernel, h_over_dp=case.h_over_dp, dp=dp, rho0=case.rho0, dim=dim,
+                                    gamma=case.gamma, gravity=_vec3(case.gravity, dim),
+                                    viscosity=ArtificialViscosity(case.alpha, case.beta),
+                                    heat=(case.heat_g1, case.heat_g2), adaptive_h=case.adaptive_h)
+        else:
+            eos = Tait(case.rho0, case.sound_speed, background=case.background_pressure)
+            self.scheme = WCSPH(
+                kernel=kernel, h=case.h, eos=eos, dim=dim, gravity=_vec3(case.gravity, dim),
+                viscosity=ArtificialViscosity(case.alpha, case.beta),
+                diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
+                density=Summation() if case.density == "summation" else Continuity(),
+                laminar=laminar,
+            )
+        self.conduction = HeatConduction(case.diffusivity) if case.diffusivity > 0 else None
         self.boundary = DynamicBoundary()
         self.layers = self.boundary.layers(self.scheme.radius, dp)
         self.particles = self._make_particles()
+        self.scalars = tuple(self.scheme.scalars) + (("T",) if self.conduction is not None else ())
+        self.scalar_rates: dict[str, np.ndarray] = {}
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
         self.domain = (lo, hi)
+        self.periodic = None
+        if case.periodic:
+            try:
+                self.periodic = PeriodicImages(case.periodic, lo, hi, self.scheme.radius, dim)
+            except ValueError as e:
+                from .case import CaseError
+
+                raise CaseError(str(e)) from None
+            self.periodic.wrap(self.particles.x)
         grid = Grid.covering(lo, hi, self.scheme.radius, dim)
         if grid.n_cells > MAX_CELLS:
             from .case import CaseError
@@ -87,7 +112,7 @@ class System:
 
         case, dim, dp = self.case, self.dim, self.dp
         vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
-        for w in case.walls:
+        for w in (wall.body for wall in case.walls):
             if isinstance(w, Tank):
                 lo, hi = w.outer_bounds(dp, w.layers or self.layers, headroom=0.0)
                 vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
@@ -101,12 +126,14 @@ class System:
     def _make_particles(self) -> ParticleSet:
         self._guard_size()
         case, dim, dp = self.case, self.dim, self.dp
-        eos = self.scheme.eos
+        scheme = self.scheme
         g = case.g_norm
-        xs, vs, rhos, kinds = [], [], [], []
+        xs, vs, rhos, kinds, masses, temps, conducts, states = [], [], [], [], [], [], [], []
         blocks = []
         for b in case.fluids:
-            pts = b.shape.fill(dp)
+            rho_b = b.density if b.density is not None else case.rho0
+            spacing = scheme.spacing(dp, rho_b)
+            pts = b.shape.fill(spacing)
             if len(pts) == 0:
                 from .case import CaseError
                 raise CaseError(f"fluids: block {b.shape} holds no particle at dp = {dp}")
@@ -114,11 +141,23 @@ class System:
             if b.velocity:
                 vel[:] = b.velocity
             top = b.shape.hi[-1]
-            rho = eos.density(case.rho0 * g * (top - pts[:, -1])) if b.hydrostatic else np.full(len(pts), case.rho0)
+            if b.flow is not None:
+                vel, p_flow = FLOWS[b.flow](pts, b.shape.lo, b.shape.hi, b.flow_speed, rho_b)
+                rho = scheme.initial_density(p_flow, rho_b)
+            elif b.hydrostatic:
+                rho = scheme.initial_density(case.rho0 * g * (top - pts[:, -1]), rho_b)
+            else:
+                rho = np.full(len(pts), float(rho_b))
             xs.append(pts); vs.append(vel); rhos.append(rho); kinds.append(np.full(len(pts), FLUID))
+            masses.append(np.full(len(pts), rho_b * spacing**dim))
+            temps.append(np.full(len(pts), b.temperature if b.temperature is not None else 0.0))
+            conducts.append(np.ones(len(pts), bool))
+            states.append(np.full(len(pts), b.pressure if b.pressure is not None else 0.0))
             if b.hydrostatic:
                 blocks.append(b.shape)
-        for w in case.walls:
+        self.wall_speed = 0.0
+        for wall in case.walls:
+            w = wall.body
             pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
@@ -128,17 +167,31 @@ class System:
                 near = pts[:, -1] < top
                 for d in range(dim - 1):
                     near &= (pts[:, d] > shape.lo[d] - reach) & (pts[:, d] < shape.hi[d] + reach)
-                rho[near] = eos.density(case.rho0 * g * (top - pts[near, -1]))
-            xs.append(pts); vs.append(np.zeros((len(pts), dim))); rhos.append(rho)
+                rho[near] = scheme.initial_density(case.rho0 * g * (top - pts[near, -1]), case.rho0)
+            vel = np.zeros((len(pts), dim))
+            if wall.velocity:
+                vel[:] = wall.velocity
+                self.wall_speed = max(self.wall_speed, float(np.linalg.norm(wall.velocity)))
+            xs.append(pts); vs.append(vel); rhos.append(rho)
             kinds.append(np.full(len(pts), WALL))
+            masses.append(np.full(len(pts), case.rho0 * dp**dim))
+            temps.append(np.full(len(pts), wall.temperature if wall.temperature is not None else 0.0))
+            conducts.append(np.full(len(pts), wall.temperature is not None))
+            states.append(np.zeros(len(pts)))
         x = np.concatenate(xs)
-        n = len(x)
-        mass = np.full(n, case.rho0 * dp**dim)
-        return ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), mass, np.concatenate(kinds))
+        ps = ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), np.concatenate(masses),
+                         np.concatenate(kinds))
+        if self.conduction is not None:
+            ps.add_field("T", np.concatenate(temps))
+            ps.add_field("conducts", np.concatenate(conducts))
+        scheme.init_fields(ps, np.concatenate(states))
+        return ps
 
     def _domain(self):
         dim = self.dim
-        tanks = [w for w in self.case.walls if isinstance(w, Tank)]
+        if self.case.domain is not None:
+            return self.case.domain.bounds()
+        tanks = [w.body for w in self.case.walls if isinstance(w.body, Tank)]
         if tanks:
             bounds = [w.outer_bounds(self.dp, w.layers or self.layers) for w in tanks]
             lo = np.min([b[0] for b in bounds], axis=0)
@@ -166,8 +219,53 @@ class System:
             self.particles.reorder(order)
 
     def rates(self, t: float):
+        """The rates (acc, drho) of every particle; the rates of the other integrated fields
+        (`scalars`: temperature, internal energy) go into `scalar_rates`."""
+        ps = self.particles
+        self._ensure_reach()
+        if self.periodic is None:
+            self.sort()
+            acc, drho = self.scheme.rates(ps, self.cell_list)
+            self.scalar_rates = dict(self.scheme.scalar_rates)
+            if self.conduction is not None:
+                self.scalar_rates["T"] = self._conduction(ps, self.cell_list)
+            return acc, drho
+        per = self.periodic
+        per.wrap(ps.x)
         self.sort()
-        return self.scheme.rates(self.particles, self.cell_list)
+        view = per.extend(ps, self.scheme.reads + (("T", "conducts") if self.conduction is not None else ()))
+        acc, drho = self.scheme.rates(view, per.cell_list)
+        for name in self.scheme.writes:  # fields the scheme recomputes (summation density, h)
+            per.restrict(view.fields[name], out=ps.fields[name])
+        self.scalar_rates = {k: per.restrict(a) for k, a in self.scheme.scalar_rates.items()}
+        if self.conduction is not None:
+            self.scalar_rates["T"] = per.restrict(self._conduction(view, per.cell_list))
+        return per.restrict(acc), per.restrict(drho)
+
+    def _ensure_reach(self) -> None:
+        """Grow the cell grid when the kernel support grew (adaptive h of the gas scheme)."""
+        r = self.scheme.radius
+        g = self.cell_list.grid
+        if r <= g.cell_size * g.reach * (1 + 1e-12):
+            return
+        lo, hi = self.domain
+        self.cell_list = CellList(Grid.covering(lo, hi, 1.25 * r, self.dim))
+        if self.periodic is not None:
+            self.periodic = PeriodicImages(self.case.periodic, lo, hi, 1.25 * r, self.dim)
+
+    def _conduction(self, ps, cl) -> np.ndarray:
+        cells, start, nx, ny, dim, reach = cl.args
+        k = self.scheme.kernel
+        h = self.scheme.h
+        out = np.empty(ps.n)
+        conduction_rates(ps.x, ps.rho, ps.mass, ps.T, ps.kind, ps.conducts, cells, start, nx, ny, (0,) * dim, reach,
+                         k.tag(dim), k.sigma_d(dim) / h ** (dim + 2), 1.0 / h, h, self.scheme.radius**2,
+                         self.conduction.diffusivity, out)
+        return out
+
+    def density_bounds(self) -> tuple[float, float]:
+        """The fluid densities a sound run stays within (the health check's bounds) [kg/m^3]."""
+        return self.scheme.density_bounds(self.case.rho0)
 
     def constrain(self, t: float) -> None:
         self.boundary.constrain(self.particles, self.case.rho0, t)
@@ -179,6 +277,8 @@ class System:
     def begin_step(self) -> None:
         """Take out fluid particles that left the domain; note those that crossed a wall."""
         ps = self.particles
+        if self.periodic is not None:
+            self.periodic.wrap(ps.x)
         lo, hi = self.domain
         if count_outside(ps.x, ps.kind, lo, hi, self.dim) == 0:
             return
@@ -192,7 +292,7 @@ class System:
     def note_wall_crossings(self) -> None:
         ps = self.particles
         fluid = ps.kind == FLUID
-        for w in self.case.walls:
+        for w in (wall.body for wall in self.case.walls):
             hit = fluid & (w.penetrated(ps.x, self.dp) if isinstance(w, Tank) else w.contains(ps.x))
             if hit.any():
                 self.crossed_ids.update(int(i) for i in ps.id[hit])

@@ -88,7 +88,7 @@ def test_dotted_overrides_reach_any_field():
                             "wall.0.tank.hi=[1.0, 1.5]", "probe.0.min_fraction=0.3", "kernel=cubic"])
     assert case.dp == 0.01 and case.kernel == "cubic"
     assert case.fluids[1].velocity == (0.5, -3.0) and case.fluids[1].shape.radius == 0.04
-    assert case.walls[0].hi == (1.0, 1.5) and case.probes[0].min_fraction == 0.3
+    assert case.walls[0].body.hi == (1.0, 1.5) and case.probes[0].min_fraction == 0.3
     for bad, words in (("fluid.5.velocity=[0,0]", ["fluid.5", "has 2"]), ("nope.x=1", ["nope", "not in the case"]),
                        ("dp", ["key=value"]), ("fluid.0.box.lo=[0]", ["fluid[0].box.lo", "2 numbers"]),
                        ("dp=0", ["dp", "> 0"])):

@@ -16,6 +16,9 @@ from ..kernels import KERNELS
 
 DENSITY_MODELS = ("continuity", "summation")
 BOUNDARY_MODELS = ("dynamic",)
+VISCOSITY_MODELS = ("artificial", "laminar")
+SCHEMES = ("wcsph", "gas")
+AXES = ("x", "y", "z")
 
 
 class CaseError(ValueError):
@@ -24,11 +27,40 @@ class CaseError(ValueError):
 
 @dataclass(frozen=True)
 class FluidBlock:
-    """A block of fluid filling `shape` at rest (or moving at `velocity` [m/s])."""
+    """A block of fluid filling `shape` at rest (or moving at `velocity` [m/s]).
+
+    Optional initial state: `density` [kg/m^3] (default rho0, or hydrostatic), `pressure` [Pa]
+    (the gas scheme: with density it gives the internal energy), `temperature` [K or any unit of
+    the conducted quantity], `flow` (a named initial flow field, see flows.py, e.g.
+    "taylor_green": velocity and pressure of the Taylor-Green vortex).
+    """
 
     shape: Box
     velocity: tuple = ()
     hydrostatic: bool = True  # start with the hydrostatic density of a still column
+    density: float | None = None
+    pressure: float | None = None
+    temperature: float | None = None
+    flow: str | None = None
+    flow_speed: float = 1.0  # the flow field's velocity scale U [m/s]
+
+
+@dataclass(frozen=True)
+class Wall:
+    """A wall body: a Tank or a solid shape filled with wall particles.
+
+    velocity [m/s]: the wall moves at this constant velocity (a plate sliding along itself, as
+    the top of a Couette flow; the no-slip condition uses it). temperature: the wall is held at
+    this temperature (heat conduction), or insulated when unset.
+    """
+
+    body: Any
+    velocity: tuple = ()
+    temperature: float | None = None
+
+    @property
+    def dim(self) -> int:
+        return self.body.dim
 
 
 def opt(default=MISSING, unit="-", doc=""):
@@ -43,7 +75,8 @@ class Case:
     dp: float = opt(unit="m", doc="particle spacing: every shape is filled on a lattice of this spacing")
     t_end: float = opt(unit="s", doc="simulated time")
     fluids: tuple = opt(unit="", doc="fluid blocks ([[fluid]] tables): a shape, an initial velocity, hydrostatic start")
-    walls: tuple = opt((), "", "wall bodies ([[wall]] tables): tanks with an open top, or solid shapes")
+    walls: tuple = opt((), "", "wall bodies ([[wall]] tables): tanks with an open top, or solid shapes; "
+                       "optional velocity and temperature")
     description: str = opt("", "", "one line saying what the case shows")
     rho0: float = opt(1000.0, "kg/m^3", "reference density of the fluid")
     gravity: tuple = opt((0.0, -9.81), "m/s^2", "gravity vector (dim components)")
@@ -55,6 +88,25 @@ class Case:
     alpha: float = opt(0.02, "-", "Monaghan artificial viscosity coefficient")
     delta: float = opt(0.1, "-", "delta-SPH density diffusion (Fourtakas hydrostatic correction); 0 switches it off")
     boundary: str = opt("dynamic", "", "wall treatment: " + ", ".join(BOUNDARY_MODELS))
+    scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait) or gas (ideal gas, "
+                      "summation density, energy equation)")
+    viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
+                         "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
+    nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
+    beta: float = opt(0.0, "-", "quadratic (von Neumann-Richtmyer) coefficient of the artificial viscosity")
+    background_pressure: float = opt(0.0, "Pa", "constant added to the Tait pressure (closed, periodic domains "
+                                     "without a free surface)")
+    shifting: float = opt(0.0, "-", "particle shifting coefficient A of Lind et al. (2012), dr = -A h^2 grad C "
+                          "per step; 0 switches it off (try 2 for periodic flows)")
+    diffusivity: float = opt(0.0, "m^2/s", "thermal diffusivity k / (rho c) of heat conduction (Cleary & "
+                             "Monaghan 1999); 0 switches conduction off")
+    gamma: float = opt(1.4, "-", "ratio of specific heats of the gas scheme's ideal gas")
+    heat_g1: float = opt(0.1, "-", "artificial heat coefficient g1 (Noh 1987; Monaghan 1995), gas scheme")
+    heat_g2: float = opt(1.0, "-", "artificial heat coefficient g2, gas scheme")
+    adaptive_h: bool = opt(False, "", "gas scheme: h_i = h_over_dp (m_i / rho_i)^(1/dim) instead of a constant h")
+    periodic: tuple = opt((), "", "periodic axes, e.g. [\"x\"]; needs domain")
+    domain: Box | None = opt(None, "m", "the domain box {lo, hi}: particles leaving it are taken out, "
+                             "periodic axes wrap in it; default: the tank's outer box")
     integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")
@@ -63,6 +115,8 @@ class Case:
     checkpoint_every: float | None = opt(None, "s", "checkpoint interval; default t_end / 10")
 
     def __post_init__(self):
+        object.__setattr__(self, "walls", tuple(w if isinstance(w, Wall) else Wall(w) for w in self.walls))
+        object.__setattr__(self, "periodic", tuple(self.periodic))
         self.validate()
 
     # -- validation -------------------------------------------------------------------------
@@ -78,7 +132,8 @@ class Case:
                 bad(name, v, "a finite number > 0")
         if self.cfl > 1.0:
             bad("cfl", self.cfl, "a number in (0, 1]")
-        for name in ("alpha", "delta"):
+        for name in ("alpha", "delta", "nu", "beta", "background_pressure", "shifting", "diffusivity",
+                     "heat_g1", "heat_g2"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
                 bad(name, v, "a finite number >= 0")
@@ -90,6 +145,23 @@ class Case:
             bad("density", self.density, ", ".join(DENSITY_MODELS))
         if not isinstance(self.boundary, str) or self.boundary not in BOUNDARY_MODELS:
             bad("boundary", self.boundary, ", ".join(BOUNDARY_MODELS))
+        if not isinstance(self.scheme, str) or self.scheme not in SCHEMES:
+            bad("scheme", self.scheme, ", ".join(SCHEMES))
+        if not isinstance(self.viscosity, str) or self.viscosity not in VISCOSITY_MODELS:
+            bad("viscosity", self.viscosity, ", ".join(VISCOSITY_MODELS))
+        if self.viscosity == "laminar" and self.nu <= 0:
+            bad("nu", self.nu, "a kinematic viscosity > 0 with viscosity = \"laminar\"")
+        if not (isinstance(self.gamma, (int, float)) and math.isfinite(self.gamma) and self.gamma > 1):
+            bad("gamma", self.gamma, "a number > 1")
+        for a in self.periodic:
+            if a not in AXES[: self.dim]:
+                bad("periodic", list(self.periodic), f"axis names among {', '.join(AXES[: self.dim])}")
+        if len(set(self.periodic)) != len(self.periodic):
+            bad("periodic", list(self.periodic), "each axis once")
+        if self.periodic and self.domain is None:
+            bad("domain", None, "a domain box {lo, hi} when an axis is periodic")
+        if self.domain is not None and (not isinstance(self.domain, Box) or self.domain.dim != self.dim):
+            bad("domain", self.domain, f"a {self.dim}D box")
         if not isinstance(self.integrator, str) or self.integrator not in INTEGRATORS:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
         if not isinstance(self.frames, int) or self.frames < 1:
@@ -106,9 +178,25 @@ class Case:
             if b.shape.dim != self.dim:
                 bad(f"fluids[{k}]", b.shape, f"a {self.dim}D shape")
         for k, w in enumerate(self.walls):
-            if not isinstance(w, (Tank, Box, Shape)) or w.dim != self.dim:
-                bad(f"walls[{k}]", w, f"a {self.dim}D Tank or solid shape")
-        if self.c0 is None and self.g_norm == 0:
+            if not isinstance(w.body, (Tank, Box, Shape)) or w.body.dim != self.dim:
+                bad(f"walls[{k}]", w.body, f"a {self.dim}D Tank or solid shape")
+            if w.velocity and len(w.velocity) != self.dim:
+                bad(f"walls[{k}].velocity", w.velocity, f"{self.dim} components")
+        for k, b in enumerate(self.fluids):
+            if b.flow is not None:
+                from .flows import FLOWS
+
+                if b.flow not in FLOWS:
+                    bad(f"fluids[{k}].flow", b.flow, ", ".join(FLOWS))
+            if b.density is not None and not (math.isfinite(b.density) and b.density > 0):
+                bad(f"fluids[{k}].density", b.density, "a finite number > 0")
+            if b.pressure is not None and not (math.isfinite(b.pressure) and (b.pressure > 0 or self.scheme != "gas")):
+                bad(f"fluids[{k}].pressure", b.pressure, "a finite number (> 0 for a gas)")
+        if self.scheme == "gas":
+            for k, b in enumerate(self.fluids):
+                if b.pressure is None:
+                    bad(f"fluids[{k}].pressure", None, "an initial pressure for each block of the gas scheme")
+        if self.c0 is None and self.g_norm == 0 and self.scheme == "wcsph":
             bad("c0", None, "a speed of sound when there is no gravity")
 
     # -- derived quantities -----------------------------------------------------------------

@@ -40,8 +40,11 @@ def reference_markdown() -> str:
         out.append(f"| `{name}` | {_default(f)} | {unit} | {doc} |")
     out += ["", "## Shapes", "",
             "A `[[fluid]]` table holds one shape key (and optionally `minus = [ {shape}, ... ]` to cut "
-            "shapes out, `velocity = [...]`, `hydrostatic = true|false`); a `[[wall]]` table holds "
-            "`tank = {lo, hi}` or one shape key (a solid obstacle).", "",
+            "shapes out, `velocity = [...]` [m/s], `hydrostatic = true|false`, `density` [kg/m^3], "
+            "`pressure` [Pa], `temperature`, `flow = \"taylor_green\"` with `flow_speed` [m/s]); a `[[wall]]` "
+            "table holds `tank = {lo, hi}` or one shape key (a solid obstacle), and optionally "
+            "`velocity = [...]` [m/s] (a plate sliding along itself) and `temperature` (held fixed; "
+            "unset: insulated).", "",
             "| key | fields | meaning |", "|---|---|---|",
             f"| `box` | `lo`, `hi` [m] | {_first_paragraph(Box)} |",
             f"| `circle` | `centre` [m], `radius` [m] | {_first_paragraph(Circle)} |",

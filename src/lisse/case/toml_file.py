@@ -39,7 +39,7 @@ from pathlib import Path
 
 from ..geometry import Box, Circle, Cylinder, Difference, Polygon, StlSolid, Tank
 from ..probes import ColumnHeight, MaxHeight, SurgeFront, WallPressure
-from .model import Case, CaseError, FluidBlock
+from .model import Case, CaseError, FluidBlock, Wall
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -51,11 +51,18 @@ PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column
 _SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
                  "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
                  "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
-                 "frames": int, "probe_every": float, "checkpoint_every": float}
-_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe"}
+                 "frames": int, "probe_every": float, "checkpoint_every": float, "scheme": str, "viscosity": str,
+                 "nu": float, "beta": float, "background_pressure": float, "shifting": float, "diffusivity": float,
+                 "gamma": float, "heat_g1": float, "heat_g2": float, "adaptive_h": bool}
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain"}
+_FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 
 
 def _typed(where: str, value, typ):
+    if typ is bool:
+        if not isinstance(value, bool):
+            raise CaseError(f"{where}: got {value!r}; allowed: true or false")
+        return value
     if typ is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise CaseError(f"{where}: got {value!r}; allowed: a number")
@@ -225,7 +232,7 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     fluids = []
     for k, t in enumerate(_list_of_tables(data, "fluid")):
         where = f"fluid[{k}]"
-        _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic"})
+        _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic", "flow"} | set(_FLUID_STATE))
         shape = _shape(where, t, dim, base)
         if "minus" in t:
             m = t["minus"]
@@ -235,14 +242,23 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
                           for k, x in enumerate(m))
             shape = Difference(shape, minus)
         vel = _vector(f"{where}.velocity", t["velocity"], dim) if "velocity" in t else ()
-        hyd = t.get("hydrostatic", not any(vel))
+        state = {k: _typed(f"{where}.{k}", t[k], float) for k in _FLUID_STATE if k in t}
+        if "flow" in t:
+            state["flow"] = _typed(f"{where}.flow", t["flow"], str)
+        moving = any(vel) or "flow" in state
+        hyd = t.get("hydrostatic", not moving and "density" not in state and "pressure" not in state)
         if not isinstance(hyd, bool):
             raise CaseError(f"{where}.hydrostatic: got {hyd!r}; allowed: true or false")
-        fluids.append(FluidBlock(shape, vel, hyd))
+        fluids.append(FluidBlock(shape, vel, hyd, **state))
     walls = []
     for k, t in enumerate(_list_of_tables(data, "wall")):
         where = f"wall[{k}]"
-        _table(where, t, {"tank"} | set(SHAPE_KEYS))
+        _table(where, t, {"tank", "velocity", "temperature"} | set(SHAPE_KEYS))
+        extra = {}
+        if "velocity" in t:
+            extra["velocity"] = _vector(f"{where}.velocity", t["velocity"], dim)
+        if "temperature" in t:
+            extra["temperature"] = _typed(f"{where}.temperature", t["temperature"], float)
         if "tank" in t:
             if any(k in t for k in SHAPE_KEYS):
                 raise CaseError(f"{where}: got a tank and a shape; allowed: one of tank, {', '.join(SHAPE_KEYS)}")
@@ -253,11 +269,18 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
                 layers = _typed(f"{where}.tank.layers", tk.pop("layers"), int)
             tank = _box(f"{where}.tank", tk, dim, Tank)
             try:
-                walls.append(Tank(tank.lo, tank.hi, layers) if layers is not None else tank)
+                walls.append(Wall(Tank(tank.lo, tank.hi, layers) if layers is not None else tank, **extra))
             except ValueError as e:
                 raise CaseError(f"{where}.tank: {e}") from None
         else:
-            walls.append(_shape(where, t, dim, base))
+            walls.append(Wall(_shape(where, t, dim, base), **extra))
+    if "domain" in data:
+        kw["domain"] = _box("domain", data["domain"], dim, Box)
+    if "periodic" in data:
+        per = data["periodic"]
+        if not isinstance(per, list) or not all(isinstance(a, str) for a in per):
+            raise CaseError(f"periodic: got {per!r}; allowed: a list of axis names, e.g. [\"x\"]")
+        kw["periodic"] = tuple(per)
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
     names = [p.name for p in probes]
     if len(set(names)) != len(names):
@@ -300,6 +323,10 @@ def case_to_toml(case: Case) -> str:
         v = getattr(case, name)
         if v != "" or name not in ("description",):
             lines.append(f"{name} = {_fmt(v)}")
+    if case.periodic:
+        lines.append(f"periodic = {_fmt(list(case.periodic))}")
+    if case.domain is not None:
+        lines.append(f"domain = {{ lo = {_fmt(case.domain.lo)}, hi = {_fmt(case.domain.hi)} }}")
     for name in _SCALAR_TYPES:
         if name in ("name", "description", "dim", "dp", "t_end"):
             continue
@@ -312,12 +339,21 @@ def case_to_toml(case: Case) -> str:
         lines += ["", "[[fluid]]", _shape_toml(b.shape)]
         if b.velocity:
             lines.append(f"velocity = {_fmt(b.velocity)}")
-        if b.hydrostatic != (not any(b.velocity)):
+        for k in _FLUID_STATE + ("flow",):
+            v = getattr(b, k)
+            if v is not None and not (k == "flow_speed" and b.flow is None):
+                lines.append(f"{k} = {_fmt(v)}")
+        if b.hydrostatic != (not (any(b.velocity) or b.flow or b.density is not None or b.pressure is not None)):
             lines.append(f"hydrostatic = {_fmt(b.hydrostatic)}")
-    for w in case.walls:
+    for wall in case.walls:
+        w = wall.body
         extra = f", layers = {w.layers}" if isinstance(w, Tank) and w.layers is not None else ""
         body = f"tank = {{ lo = {_fmt(w.lo)}, hi = {_fmt(w.hi)}{extra} }}" if isinstance(w, Tank) else _shape_toml(w)
         lines += ["", "[[wall]]", body]
+        if wall.velocity:
+            lines.append(f"velocity = {_fmt(wall.velocity)}")
+        if wall.temperature is not None:
+            lines.append(f"temperature = {_fmt(wall.temperature)}")
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
         lines += ["", "[[probe]]", f'kind = "{kind}"']

@@ -53,6 +53,10 @@ class Leapfrog:
         for name, like in (("v_half", ps.v), ("rho_half", ps.rho), ("acc_n", ps.v), ("drho_n", ps.rho)):
             if name not in ps.fields:
                 ps.add_field(name, np.zeros_like(like))
+        for f in system.scalars:  # temperature, internal energy: kicked like the density
+            for name in (f + "_half", f + "_rate_n"):
+                if name not in ps.fields:
+                    ps.add_field(name, np.zeros_like(ps.rho))
 
     def state(self) -> dict:
         return {"primed": self._primed, "limits": self._limits}
@@ -67,15 +71,24 @@ class Leapfrog:
             ps = system.particles
             ps.acc_n[:] = acc
             ps.drho_n[:] = drho
+            for f, rate in system.scalar_rates.items():
+                ps.fields[f + "_rate_n"][:] = rate
             self._limits = system.time_step_limits()
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
         _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half)
+        for f in system.scalars:
+            a, half, rate = ps.fields[f], ps.fields[f + "_half"], ps.fields[f + "_rate_n"]
+            half[:] = a + 0.5 * dt * rate
+            a[:] = half + 0.5 * dt * rate
         system.constrain(t + dt)
         acc, drho = system.rates(t + dt)
         self._limits = system.time_step_limits()
         ps = system.particles
         _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n)
+        for f, rate in system.scalar_rates.items():
+            ps.fields[f][:] = ps.fields[f + "_half"] + 0.5 * dt * rate
+            ps.fields[f + "_rate_n"][:] = rate
         system.constrain(t + dt)
         return dt

@@ -49,6 +49,9 @@ class Symplectic:
         for name, like in (("x_n", ps.x), ("v_n", ps.v), ("rho_n", ps.rho)):
             if name not in ps.fields:
                 ps.add_field(name, np.zeros_like(like))
+        for f in system.scalars:  # temperature, internal energy: midpoint rule
+            if f + "_n" not in ps.fields:
+                ps.add_field(f + "_n", np.zeros_like(ps.rho))
 
     def state(self) -> dict:
         return {}
@@ -62,9 +65,14 @@ class Symplectic:
         dt = min(self.timestep(*system.time_step_limits()), dt_max)
         ps = system.particles
         _predict(ps.x, ps.v, ps.rho, acc, drho, 0.5 * dt, ps.x_n, ps.v_n, ps.rho_n)
+        for f, rate in system.scalar_rates.items():
+            ps.fields[f + "_n"][:] = ps.fields[f]
+            ps.fields[f][:] += 0.5 * dt * rate
         system.constrain(t + 0.5 * dt)
         acc, drho = system.rates(t + 0.5 * dt)
         ps = system.particles
         _correct(ps.x, ps.v, ps.rho, acc, drho, dt, ps.x_n, ps.v_n, ps.rho_n)
+        for f, rate in system.scalar_rates.items():
+            ps.fields[f][:] = ps.fields[f + "_n"] + dt * rate
         system.constrain(t + dt)
         return dt

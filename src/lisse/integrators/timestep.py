@@ -1,9 +1,10 @@
 """Adaptive time step (Monaghan & Kos 1999, eqs. 8-10; Morris et al. 1997 for viscosity).
 
-dt = CFL * min(dt_cv, dt_f, dt_nu), with
+dt = min(CFL * min(dt_cv, dt_f), dt_nu), with
   dt_cv = min_i h / (c0 + max_j |h v_ij . r_ij / (r_ij^2 + eta^2)|)   (sound and viscosity),
   dt_f  = min_i sqrt(h / |a_i|)                                        (body forces),
-  dt_nu = 0.125 h^2 / nu                                               (laminar viscosity only).
+  dt_nu = 0.125 h^2 / nu                                               (laminar viscosity or heat
+                                                                        conduction: nu the larger diffusivity).
 Units: seconds.
 """
 from dataclasses import dataclass
@@ -23,4 +24,4 @@ class AdaptiveTimeStep:
 
     def __call__(self, dt_cv: float, dt_f: float) -> float:
         dt_nu = 0.125 * self.h**2 / self.nu if self.nu > 0 else np.inf
-        return self.cfl * min(dt_cv, dt_f, dt_nu)
+        return min(self.cfl * min(dt_cv, dt_f), dt_nu)

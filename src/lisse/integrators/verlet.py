@@ -44,6 +44,9 @@ class Verlet:
         for name, like in (("v_prev", ps.v), ("rho_prev", ps.rho)):
             if name not in ps.fields:
                 ps.add_field(name, like.copy())
+        for f in system.scalars:  # temperature, internal energy: the same two-level scheme
+            if f + "_prev" not in ps.fields:
+                ps.add_field(f + "_prev", ps.fields[f].copy())
 
     def state(self) -> dict:
         return {"verlet_count": self._count}
@@ -57,6 +60,11 @@ class Verlet:
         ps = system.particles
         euler = self._count % self.euler_every == 0
         _verlet(ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler)
+        for f, rate in system.scalar_rates.items():
+            a, prev = ps.fields[f], ps.fields[f + "_prev"]
+            new = (a if euler else prev) + (1.0 if euler else 2.0) * dt * rate
+            prev[:] = a
+            a[:] = new
         self._count += 1
         system.constrain(t + dt)
         return dt

@@ -42,11 +42,16 @@ class Run:
     _files: list
 
     def frame(self, k: int) -> dict:
-        """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays."""
+        """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays, and T
+        (temperature) and e (specific internal energy) where the run has them."""
         points, data = read_vtu(self._files[k])
         dim = int(self.summary.get("dim", 3))
-        return {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
-                "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
+        out = {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
+               "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
+        for key, name in (("T", "temperature"), ("e", "energy")):
+            if name in data:
+                out[key] = data[name]
+        return out
 
     def __len__(self) -> int:
         return len(self._files)

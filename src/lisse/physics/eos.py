@@ -3,7 +3,9 @@
 Tait (Batchelor 1967; Monaghan 1994, eq. 3.3 with the weakly-compressible choice of c0):
 p = B ((rho / rho0)^gamma - 1), B = c0^2 rho0 / gamma, so that the speed of sound at rho0 is c0;
 the local speed of sound is c = c0 (rho / rho0)^((gamma - 1) / 2). Units: p [Pa], rho [kg/m^3],
-c [m/s].
+c [m/s]. A background pressure p_b [Pa] may be added to p (closed or periodic domains without
+a free surface, where it keeps pressures positive against the tensile instability; Morris et
+al. 1997, Adami et al. 2013).
 """
 from __future__ import annotations
 
@@ -14,19 +16,19 @@ from numba import njit, prange
 
 
 @njit(cache=True, parallel=True)
-def tait_state(rho, rho0, b, gamma, c0, p, c):
+def tait_state(rho, rho0, b, gamma, c0, pb, p, c):
     """Pressure p and sound speed c of every particle from its density (Tait)."""
     half = 0.5 * (gamma - 1.0)
     if gamma == 7.0:  # the usual exponent, without pow: r^7 = (r^3)^2 r, c ~ r^3
         for i in prange(rho.shape[0]):
             r = rho[i] / rho0
             r3 = r * r * r
-            p[i] = b * (r3 * r3 * r - 1.0)
+            p[i] = b * (r3 * r3 * r - 1.0) + pb
             c[i] = c0 * r3
         return
     for i in prange(rho.shape[0]):
         r = rho[i] / rho0
-        p[i] = b * (r**gamma - 1.0)
+        p[i] = b * (r**gamma - 1.0) + pb
         c[i] = c0 * r**half
 
 
@@ -37,6 +39,7 @@ class Tait:
     rho0: float  # reference density [kg/m^3]
     c0: float  # speed of sound at rho0 [m/s]
     gamma: float = 7.0
+    background: float = 0.0  # background pressure p_b [Pa]
 
     @property
     def b(self) -> float:
@@ -44,11 +47,11 @@ class Tait:
         return self.c0**2 * self.rho0 / self.gamma
 
     def pressure(self, rho) -> np.ndarray:
-        return self.b * ((np.asarray(rho, dtype=float) / self.rho0) ** self.gamma - 1.0)
+        return self.b * ((np.asarray(rho, dtype=float) / self.rho0) ** self.gamma - 1.0) + self.background
 
     def density(self, p) -> np.ndarray:
-        """The density at pressure p (the inverse of `pressure`)."""
+        """The density at pressure p above the background (the inverse of `pressure` - p_b)."""
         return self.rho0 * (1.0 + np.asarray(p, dtype=float) / self.b) ** (1.0 / self.gamma)
 
     def state(self, rho, p, c) -> None:
-        tait_state(rho, self.rho0, self.b, self.gamma, self.c0, p, c)
+        tait_state(rho, self.rho0, self.b, self.gamma, self.c0, self.background, p, c)

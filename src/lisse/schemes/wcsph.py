@@ -3,10 +3,13 @@
 For every particle i, over neighbours j within the kernel support (Monaghan 1994):
 
   continuity   d rho_i/dt = sum_j m_j v_ij . grad_i W_ij  (+ delta-SPH diffusion for fluid i),
-  momentum     d v_i/dt   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g,
+  momentum     d v_i/dt   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
+                            + sum_j m_j nu (rho_i + rho_j) / (rho_i rho_j) F_ij v_ij   (laminar),
 
 with v_ij = v_i - v_j, grad_i W_ij = (dW/dr) r_ij / r, Pi_ij the artificial viscosity
-(physics/viscosity.py) and the delta-SPH term of physics/diffusion.py. Wall particles (dynamic
+(physics/viscosity.py), the delta-SPH term of physics/diffusion.py and, for laminar flow, the
+SPH Laplacian of Morris, Fox & Zhu (1997, eq. 8) with F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2)
+and nu [m^2/s] the kinematic viscosity (mu_i + mu_j = nu (rho_i + rho_j)). Wall particles (dynamic
 boundary particles, Crespo et al. 2007) get only the continuity equation and no acceleration;
 fluid particles feel wall particles through the same pressure and viscous terms.
 
@@ -30,7 +33,7 @@ from ..neighbours.cell_list import CellList, offsets, row_range
 from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
-from ..physics.viscosity import ArtificialViscosity
+from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
 
@@ -46,7 +49,7 @@ def particle_terms(p, rho, mass, pr, vol):
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
 def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
-                alpha, beta, c0, dhc0, hyd, g, continuity_fluid,
+                alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu,
                 acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring).
 
@@ -117,6 +120,11 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
                         a0 += s * r0
                         a1 += s * r1
                         a2 += s * r2_
+                        if nu > 0.0:  # laminar viscosity (Morris et al. 1997)
+                            lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2)
+                            a0 += lv * (vi0 - v[j, 0])
+                            a1 += lv * (vi1 - v[j, 1])
+                            a2 += lv * (vi2 - v[j, 2])
         if fluid_i:
             acc[i, 0] = a0 + gx
             acc[i, 1] = a1 + gy
@@ -157,12 +165,36 @@ class WCSPH:
     viscosity: ArtificialViscosity = field(default_factory=ArtificialViscosity)
     diffusion: DeltaSPH | None = field(default_factory=DeltaSPH)
     density: Continuity | Summation = field(default_factory=Continuity)
+    laminar: LaminarViscosity | None = None
+
+    scalars = ()  # integrated fields besides x, v, rho
+    scalar_rates = {}
+    reads = ("v", "rho", "mass", "kind")  # the fields `rates` reads besides x
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)
         self._ktag = self.kernel.tag(self.dim)
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
+        self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
+
+    # -- what System asks when it makes particles -------------------------------------------
+    @staticmethod
+    def spacing(dp: float, rho: float) -> float:
+        """Lattice spacing of a block of density rho: dp (particle masses follow the density)."""
+        return dp
+
+    def initial_density(self, p, rho_block: float) -> np.ndarray:
+        """The density of a liquid block of reference density rho_block at gauge pressure p [Pa]."""
+        return self.eos.density(p) * (rho_block / self.eos.rho0)
+
+    def init_fields(self, ps, pressure) -> None:
+        pass
+
+    @staticmethod
+    def density_bounds(rho0: float) -> tuple[float, float]:
+        """A weakly-compressible liquid stays within a few % of rho0; outside [0.5, 2] rho0 it has failed."""
+        return 0.5 * rho0, 2.0 * rho0
 
     @property
     def radius(self) -> float:
@@ -202,7 +234,7 @@ class WCSPH:
         wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
                     reach, self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
                     self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
-                    not isinstance(self.density, Summation),
+                    not isinstance(self.density, Summation), self.laminar.nu if self.laminar is not None else 0.0,
                     self.acc, self.drho, self.mu_max)
         return self.acc, self.drho
 

@@ -1,0 +1,264 @@
+"""Compressible SPH for an ideal gas: summation density, the internal-energy equation, artificial
+viscosity and artificial heat (Monaghan 1992, 1997; Liu & Liu 2003, sec. 4.5; Price 2012).
+
+For every particle i over neighbours j (SI or any consistent units):
+
+  density      rho_i  = sum_j m_j W(r_ij, h_i)                                (summation),
+  smoothing    h_i    = eta (m_i / rho_i)^(1/d)   with eta = h_over_dp         (adaptive_h; else h = eta dp),
+  pressure     p_i    = (gamma - 1) rho_i e_i,   c_i = sqrt(gamma p_i / rho_i) (ideal gas),
+  momentum     dv_i/dt = -sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2 + Pi_ij) grad_i W_ij + g,
+  energy       de_i/dt =  sum_j m_j (p_i / rho_i^2 + Pi_ij / 2) v_ij . grad_i W_ij + H_i,
+
+with grad_i W_ij = (grad W(r_ij, h_i) + grad W(r_ij, h_j)) / 2 (Hernquist & Katz 1989), so
+momentum and total energy sum_i m_i (e_i + v_i^2 / 2) are conserved exactly by the pair terms;
+Pi_ij the Monaghan artificial viscosity (alpha, beta; mu_ij with h_ij and c_ij the pair means) and
+H_i the artificial heat (Noh 1987; Monaghan 1995; Liu & Liu 2003, eqs. 4.107-4.108):
+
+  H_i = sum_j m_j (q_i + q_j) / rho_ij (e_i - e_j) F_ij,   F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2),
+  q_i = g1 h_i c_i |div v|_i + g2 h_i^2 (div v)_i^2,      div v_i = -(1 / rho_i) sum_j m_j v_ij . grad W(r_ij, h_i),
+
+a conduction of internal energy that spreads the shock's heating over a few h.
+
+Particles of a block of density rho are placed at spacing dp (rho0 / rho)^(1/d), so every particle
+has the mass rho0 dp^d (equal masses keep a contact discontinuity sharp). Wall particles, if any,
+keep their state and feel no force.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit, prange
+
+from ..kernels import Kernel
+from ..kernels.dispatch import shape_dfq, shape_f
+from ..neighbours.cell_list import offsets, row_range
+from ..physics.viscosity import ArtificialViscosity
+from .wcsph import step_limits
+
+_FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}
+
+
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def gas_density(x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag, sigma, support, eta, adaptive,
+                iterations, rho, divv):
+    """Summation density with each particle's own h (updated `iterations` times from the density
+    when adaptive), and the velocity divergence div v_i = -(1/rho_i) sum_j m_j v_ij . grad W(h_i)."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for i in prange(x.shape[0]):
+        if kind[i] != 0:
+            divv[i] = 0.0
+            continue
+        h = hs[i]
+        cell = cells[i]
+        for it in range(iterations):
+            inv_h = 1.0 / h
+            r2max = (support * h) ** 2
+            s = 0.0
+            dv = 0.0
+            for dz in range(-rz, rz + 1):
+                for dy in range(-ry, ry + 1):
+                    j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                    for j in range(j0, j1):
+                        rr = 0.0
+                        vr = 0.0
+                        for d in range(dim):
+                            t = x[i, d] - x[j, d]
+                            rr += t * t
+                            vr += (v[i, d] - v[j, d]) * t
+                        if rr >= r2max:
+                            continue
+                        q = rr**0.5 * inv_h
+                        s += mass[j] * shape_f(kcode, q)
+                        if rr > 0.0:
+                            dv += mass[j] * vr * shape_dfq(kcode, q)
+            hd = h**dim
+            rho[i] = s * sigma / hd
+            divv[i] = -dv * sigma / (hd * h * h) / rho[i]
+            if adaptive and it < iterations - 1:
+                h = eta * (mass[i] / rho[i]) ** (1.0 / dim)
+        if adaptive:
+            hs[i] = h
+
+
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dtag, reach, ktag, sigma, support,
+              alpha, beta, g1, g2, g, acc, de, mu_max):
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for i in prange(x.shape[0]):
+        if kind[i] != 0:
+            for d in range(3):
+                acc[i, d] = 0.0
+            de[i] = 0.0
+            mu_max[i] = 0.0
+            continue
+        hi_ = hs[i]
+        fi = sigma / hi_ ** (dim + 2)
+        pri = p[i] / (rho[i] * rho[i])
+        qi = g1 * hi_ * c[i] * abs(divv[i]) + g2 * hi_ * hi_ * divv[i] * divv[i]
+        a = np.zeros(3)
+        dei = 0.0
+        mumax = 0.0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    hj = hs[j]
+                    hij = 0.5 * (hi_ + hj)
+                    rr = 0.0
+                    vr = 0.0
+                    for d in range(dim):
+                        t = x[i, d] - x[j, d]
+                        rr += t * t
+                        vr += (v[i, d] - v[j, d]) * t
+                    rmax = support * max(hi_, hj)
+                    if rr >= rmax * rmax or rr == 0.0:
+                        continue
+                    r = rr**0.5
+                    fij = 0.0
+                    if r < support * hi_:
+                        fij += 0.5 * fi * shape_dfq(kcode, r / hi_)
+                    if r < support * hj:
+                        fij += 0.5 * sigma / hj ** (dim + 2) * shape_dfq(kcode, r / hj)
+                    rhoij = 0.5 * (rho[i] + rho[j])
+                    eta2 = 0.01 * hij * hij
+                    pij = 0.0
+                    if vr < 0.0:
+                        mu = hij * vr / (rr + eta2)
+                        mumax = max(mumax, -mu)
+                        pij = (-alpha * 0.5 * (c[i] + c[j]) * mu + beta * mu * mu) / rhoij
+                    prj = p[j] / (rho[j] * rho[j])
+                    mj = mass[j]
+                    s = -mj * (pri + prj + pij) * fij
+                    for d in range(dim):
+                        a[d] += s * (x[i, d] - x[j, d])
+                    dei += mj * (pri + 0.5 * pij) * vr * fij
+                    if g1 > 0.0 or g2 > 0.0:
+                        qj = g1 * hj * c[j] * abs(divv[j]) + g2 * hj * hj * divv[j] * divv[j]
+                        dei += mj * (qi + qj) / rhoij * (e[i] - e[j]) * fij * rr / (rr + eta2)
+        for d in range(3):
+            acc[i, d] = a[d] + g[d]
+        de[i] = dei
+        mu_max[i] = mumax
+
+
+@njit(cache=True, parallel=True)
+def ideal_gas_state(rho, e, gamma, p, c):
+    for i in prange(rho.shape[0]):
+        p[i] = (gamma - 1.0) * rho[i] * e[i]
+        c[i] = (gamma * max(p[i], 0.0) / rho[i]) ** 0.5
+
+
+@njit(cache=True, parallel=True)
+def _gas_limits(hs, c, mu_max, kind, alpha, beta):
+    dt = np.inf
+    for i in prange(hs.shape[0]):
+        if kind[i] == 0:
+            dt = min(dt, hs[i] / (c[i] + 1.2 * (alpha * c[i] + beta * mu_max[i])))
+    return dt
+
+
+@dataclass
+class GasScheme:
+    """The compressible scheme (see the module docstring). h_over_dp is eta; heat = (g1, g2)."""
+
+    kernel: Kernel
+    h_over_dp: float
+    dp: float
+    rho0: float
+    dim: int
+    gamma: float = 1.4
+    gravity: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    viscosity: ArtificialViscosity = field(default_factory=lambda: ArtificialViscosity(1.0, 2.0))
+    heat: tuple = (0.1, 1.0)
+    adaptive_h: bool = True
+    iterations: int = 3  # density / h iterations per evaluation (adaptive h)
+
+    scalars = ("e",)
+    reads = ("v", "rho", "mass", "kind", "e", "h")
+    writes = ("rho", "h")
+
+    def __post_init__(self):
+        self.gravity = np.asarray(self.gravity, dtype=float)
+        self._ktag = self.kernel.tag(self.dim)
+        self._sigma = self.kernel.sigma_d(self.dim)
+        self.h_max = self.h_over_dp * self.dp
+        self._n = -1
+        self.scalar_rates = {}
+
+    @property
+    def h(self) -> float:
+        return self.h_over_dp * self.dp
+
+    @property
+    def radius(self) -> float:
+        """The largest support radius over the particles [m] (the neighbour search's reach)."""
+        return self.kernel.radius(self.h_max)
+
+    # -- what System asks when it makes particles -------------------------------------------
+    def spacing(self, dp: float, rho: float) -> float:
+        """Equal-mass particles: a block of density rho is filled at dp (rho0 / rho)^(1/d)."""
+        return dp * (self.rho0 / rho) ** (1.0 / self.dim)
+
+    @staticmethod
+    def initial_density(p, rho_block: float) -> np.ndarray:
+        return np.full(np.shape(p), float(rho_block))
+
+    def init_fields(self, ps, pressure) -> None:
+        ps.add_field("e", pressure / ((self.gamma - 1.0) * ps.rho))
+        h = self.h_over_dp * (ps.mass / ps.rho) ** (1.0 / self.dim) if self.adaptive_h else np.full(ps.n, self.h)
+        ps.add_field("h", h)
+        self.h_max = float(h.max())
+
+    @staticmethod
+    def density_bounds(rho0: float) -> tuple[float, float]:
+        return 1e-12 * rho0, np.inf
+
+    # -- rates ------------------------------------------------------------------------------
+    def _buffers(self, n: int):
+        if n != self._n:
+            self.p = np.zeros(n)
+            self.c = np.zeros(n)
+            self.acc = np.zeros((n, 3))
+            self.de = np.zeros(n)
+            self.drho = np.zeros(n)
+            self.divv = np.zeros(n)
+            self.mu_max = np.zeros(n)
+            self._n = n
+
+    def update_pressure(self, ps) -> None:
+        self._buffers(ps.n)
+        ideal_gas_state(ps.rho, ps.e, self.gamma, self.p, self.c)
+
+    def rates(self, ps, cl):
+        self._buffers(ps.n)
+        cells, start, nx, ny, dim, reach = cl.args
+        dtag = (0,) * dim
+        sup = self.kernel.support
+        gas_density(ps.x, ps.v, ps.mass, ps.kind, ps.h, cells, start, nx, ny, dtag, reach, self._ktag, self._sigma,
+                    sup, self.h_over_dp, self.adaptive_h, self.iterations if self.adaptive_h else 1, ps.rho,
+                    self.divv)
+        self.h_max = float(ps.h.max())
+        ideal_gas_state(ps.rho, ps.e, self.gamma, self.p, self.c)
+        g1, g2 = self.heat
+        gas_rates(ps.x, ps.v, ps.rho, ps.mass, ps.e, self.p, self.c, ps.h, self.divv, ps.kind, cells, start, nx, ny,
+                  dtag, reach, self._ktag, self._sigma, sup, self.viscosity.alpha, self.viscosity.beta, g1, g2,
+                  self.gravity, self.acc, self.de, self.mu_max)
+        self._kind = ps.kind
+        self._h = ps.h
+        self.scalar_rates = {"e": self.de}
+        return self.acc, self.drho
+
+    def time_step_limits(self) -> tuple[float, float]:
+        """(dt_cv, dt_f): dt_cv = min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j |mu_ij|)) (Monaghan 1992),
+        dt_f = min_i sqrt(h_i / |a_i|)."""
+        v = self.viscosity
+        dt_cv = _gas_limits(self._h, self.c, self.mu_max, self._kind, v.alpha, v.beta)
+        _, a2 = step_limits(self.acc, self.mu_max)
+        dt_f = (float(self._h.min()) / a2**0.5) ** 0.5 if a2 > 0 else np.inf
+        return dt_cv, dt_f
