@@ -18,6 +18,7 @@ import numpy as np
 
 from .neighbours import neighbour_lists
 from .geometry import Tank
+from .kernels import get_kernel
 from .particles import FLUID
 from .system import System
 
@@ -57,7 +58,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     need = MIN_NEIGHBOURS[dim]
     r.numbers["bulk_neighbours"] = nb
     system.sort()
-    offs, nbrs = neighbour_lists(system.cell_list, ps.x, system.scheme.radius)
+    offs, nbrs = neighbour_lists(system.cell_list, ps.x, get_kernel(case.kernel).radius(case.h))
     counts = np.diff(offs)[ps.kind == FLUID] + 1
     r.lines.append(f"neighbours in the support: {nb} in the bulk (self included; the rule asks >= {need} in "
                    f"{dim}D), median {int(np.median(counts)) if len(counts) else 0} over fluid particles")
@@ -90,22 +91,34 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     if inside:
         r.problems.append(f"{inside} fluid particles lie inside a wall")
 
-    # Mach number
-    c0 = case.sound_speed
-    v_col = math.sqrt(2 * case.g_norm * case.depth)
+    # Mach number (a weakly-compressible liquid); a gas has its own sound speeds
+    h = case.h
     v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
-    v_exp = max(v_col, v_init)
-    mach = v_exp / c0
-    r.numbers.update(c0=c0, v_expected=v_exp, mach=mach)
-    r.lines.append(f"speed of sound c0 = {c0:.4g} m/s; expected largest speed {v_exp:.3g} m/s "
-                   f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}): Mach {mach:.3f}")
-    if mach > MAX_MACH:
-        r.problems.append(f"c0 = {c0:.4g} m/s is too slow for speeds of {v_exp:.3g} m/s (Mach {mach:.3f} > "
-                          f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= {v_exp / MAX_MACH:.4g}")
+    if case.scheme == "gas":
+        system.scheme.update_pressure(ps)
+        c_max = float(system.scheme.c[ps.kind == FLUID].max())
+        r.numbers.update(c_max=c_max)
+        r.lines.append(f"ideal gas (gamma = {case.gamma:g}): largest initial sound speed {c_max:.4g}")
+        dt = case.cfl * h / (c_max * (1 + 1.2 * case.alpha) + v_init)
+    else:
+        c0 = case.sound_speed
+        v_col = math.sqrt(2 * case.g_norm * case.depth)
+        v_exp = max(v_col, v_init, system.wall_speed)
+        mach = v_exp / c0
+        r.numbers.update(c0=c0, v_expected=v_exp, mach=mach)
+        r.lines.append(f"speed of sound c0 = {c0:.4g} m/s; expected largest speed {v_exp:.3g} m/s "
+                       f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}): "
+                       f"Mach {mach:.3f}")
+        if mach > MAX_MACH:
+            r.problems.append(f"c0 = {c0:.4g} m/s is too slow for speeds of {v_exp:.3g} m/s (Mach {mach:.3f} > "
+                              f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= "
+                              f"{v_exp / MAX_MACH:.4g}")
+        dt = case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)  # at rest
+    nu = max(case.nu if case.viscosity == "laminar" else 0.0, case.diffusivity)
+    if nu > 0:
+        dt = min(dt, 0.125 * h * h / nu)
 
     # cost
-    h = case.h
-    dt = case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)  # at rest
     steps = math.ceil(case.t_end / dt)
     mem = sum(a.nbytes for a in ps.fields.values()) * 2 + ps.n * 8 * 12 + system.cell_list.start.nbytes
     r.numbers.update(dt=dt, steps=steps, memory_bytes=mem)

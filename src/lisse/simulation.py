@@ -247,7 +247,7 @@ class Simulation:
         return {
             "case": case.name, "dim": case.dim, "dp": case.dp, "h": case.h, "kernel": case.kernel,
             "integrator": case.integrator, "evaluations_per_step": self.integrator.evaluations_per_step,
-            "c0": case.sound_speed, "cfl": case.cfl, "alpha": case.alpha, "delta": case.delta,
+            "scheme": case.scheme, "c0": case.sound_speed if case.scheme == "wcsph" else None, "cfl": case.cfl, "alpha": case.alpha, "delta": case.delta,
             "density": case.density, "boundary": case.boundary,
             "n_fluid": system.n_fluid0, "n_boundary": system.n_wall, "n_fluid_final": system.n_fluid,
             "steps": self.step, "t_end": self.t,

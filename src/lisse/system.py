@@ -79,6 +79,8 @@ class System:
         self.particles = self._make_particles()
         self.scalars = tuple(self.scheme.scalars) + (("T",) if self.conduction is not None else ())
         self.scalar_rates: dict[str, np.ndarray] = {}
+        # fluid density recomputed by summation at each evaluation: integrators leave it alone
+        self.summed_density = "rho" in self.scheme.writes
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
@@ -204,7 +206,7 @@ class System:
 
     def _bulk_neighbours(self) -> int:
         """Fluid neighbours of a particle in the bulk of a regular lattice (self excluded)."""
-        r = self.scheme.radius
+        r = get_kernel(self.case.kernel).radius(self.case.h)
         k = int(np.ceil(r / self.dp)) + 1
         pts = lattice([-k * self.dp] * self.dim, [k * self.dp] * self.dim, self.dp)
         centre = pts[np.argmin(np.sum(pts**2, axis=1))]

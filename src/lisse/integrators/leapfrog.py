@@ -16,11 +16,14 @@ from numba import njit, prange
 
 
 @njit(cache=True, parallel=True)
-def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half):
+def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed):
     h = 0.5 * dt
     for i in prange(x.shape[0]):
-        rho_half[i] = rho[i] + h * drho_n[i]
-        rho[i] = rho_half[i] + h * drho_n[i]
+        if summed and kind[i] == 0:  # fluid density by summation: recomputed, not integrated
+            rho_half[i] = rho[i]
+        else:
+            rho_half[i] = rho[i] + h * drho_n[i]
+            rho[i] = rho_half[i] + h * drho_n[i]
         for d in range(3):
             vh = v[i, d] + h * acc_n[i, d]
             v_half[i, d] = vh
@@ -29,10 +32,11 @@ def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half):
 
 
 @njit(cache=True, parallel=True)
-def _kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n):
+def _kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed):
     h = 0.5 * dt
     for i in prange(v.shape[0]):
-        rho[i] = rho_half[i] + h * drho[i]
+        if not (summed and kind[i] == 0):
+            rho[i] = rho_half[i] + h * drho[i]
         drho_n[i] = drho[i]
         for d in range(3):
             v[i, d] = v_half[i, d] + h * acc[i, d]
@@ -77,7 +81,7 @@ class Leapfrog:
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
-        _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half)
+        _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind, system.summed_density)
         for f in system.scalars:
             a, half, rate = ps.fields[f], ps.fields[f + "_half"], ps.fields[f + "_rate_n"]
             half[:] = a + 0.5 * dt * rate
@@ -86,7 +90,7 @@ class Leapfrog:
         acc, drho = system.rates(t + dt)
         self._limits = system.time_step_limits()
         ps = system.particles
-        _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n)
+        _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n, ps.kind, system.summed_density)
         for f, rate in system.scalar_rates.items():
             ps.fields[f][:] = ps.fields[f + "_half"] + 0.5 * dt * rate
             ps.fields[f + "_rate_n"][:] = rate

@@ -12,14 +12,15 @@ from numba import njit, prange
 
 
 @njit(cache=True, parallel=True)
-def _verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler):
+def _verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed):
     for i in prange(x.shape[0]):
-        if euler:
-            rn = rho[i] + dt * drho[i]
-        else:
-            rn = rho_prev[i] + 2.0 * dt * drho[i]
-        rho_prev[i] = rho[i]
-        rho[i] = rn
+        if not (summed and kind[i] == 0):  # fluid density by summation is recomputed, not integrated
+            if euler:
+                rn = rho[i] + dt * drho[i]
+            else:
+                rn = rho_prev[i] + 2.0 * dt * drho[i]
+            rho_prev[i] = rho[i]
+            rho[i] = rn
         for d in range(3):
             if euler:
                 vn = v[i, d] + dt * acc[i, d]
@@ -59,7 +60,7 @@ class Verlet:
         dt = min(self.timestep(*system.time_step_limits()), dt_max)
         ps = system.particles
         euler = self._count % self.euler_every == 0
-        _verlet(ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler)
+        _verlet(ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler, ps.kind, system.summed_density)
         for f, rate in system.scalar_rates.items():
             a, prev = ps.fields[f], ps.fields[f + "_prev"]
             new = (a if euler else prev) + (1.0 if euler else 2.0) * dt * rate

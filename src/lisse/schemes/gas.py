@@ -15,9 +15,11 @@ Pi_ij the Monaghan artificial viscosity (alpha, beta; mu_ij with h_ij and c_ij t
 H_i the artificial heat (Noh 1987; Monaghan 1995; Liu & Liu 2003, eqs. 4.107-4.108):
 
   H_i = sum_j m_j (q_i + q_j) / rho_ij (e_i - e_j) F_ij,   F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2),
-  q_i = g1 h_i c_i |div v|_i + g2 h_i^2 (div v)_i^2,      div v_i = -(1 / rho_i) sum_j m_j v_ij . grad W(r_ij, h_i),
+  q_i = g1 h_i c_i + g2 h_i^2 (|div v|_i - div v_i),        div v_i = -(1 / rho_i) sum_j m_j v_ij . grad W(r_ij, h_i),
 
-a conduction of internal energy that spreads the shock's heating over a few h.
+a conduction of internal energy with the diffusivity q [m^2/s] (the SPH Laplacian of
+physics/conduction.py with D = q): g1 acts everywhere the energy jumps (it smooths the pressure
+blip of the contact), g2 only under compression (it spreads the shock's heating over a few h).
 
 Particles of a block of density rho are placed at spacing dp (rho0 / rho)^(1/d), so every particle
 has the mass rho0 dp^d (equal masses keep a contact discontinuity sharp). Wall particles, if any,
@@ -99,8 +101,10 @@ def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dt
         hi_ = hs[i]
         fi = sigma / hi_ ** (dim + 2)
         pri = p[i] / (rho[i] * rho[i])
-        qi = g1 * hi_ * c[i] * abs(divv[i]) + g2 * hi_ * hi_ * divv[i] * divv[i]
-        a = np.zeros(3)
+        qi = g1 * hi_ * c[i] + g2 * hi_ * hi_ * (abs(divv[i]) - divv[i])
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
         dei = 0.0
         mumax = 0.0
         cell = cells[i]
@@ -135,14 +139,18 @@ def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dt
                     prj = p[j] / (rho[j] * rho[j])
                     mj = mass[j]
                     s = -mj * (pri + prj + pij) * fij
-                    for d in range(dim):
-                        a[d] += s * (x[i, d] - x[j, d])
+                    a0 += s * (x[i, 0] - x[j, 0])
+                    if dim >= 2:
+                        a1 += s * (x[i, 1] - x[j, 1])
+                    if dim >= 3:
+                        a2 += s * (x[i, 2] - x[j, 2])
                     dei += mj * (pri + 0.5 * pij) * vr * fij
                     if g1 > 0.0 or g2 > 0.0:
-                        qj = g1 * hj * c[j] * abs(divv[j]) + g2 * hj * hj * divv[j] * divv[j]
+                        qj = g1 * hj * c[j] + g2 * hj * hj * (abs(divv[j]) - divv[j])
                         dei += mj * (qi + qj) / rhoij * (e[i] - e[j]) * fij * rr / (rr + eta2)
-        for d in range(3):
-            acc[i, d] = a[d] + g[d]
+        acc[i, 0] = a0 + g[0]
+        acc[i, 1] = a1 + g[1]
+        acc[i, 2] = a2 + g[2]
         de[i] = dei
         mu_max[i] = mumax
 
