@@ -11,6 +11,7 @@ import numpy as np
 from numba import njit
 
 from .boundaries import DynamicBoundary
+from .boundaries.no_slip import mirror_offsets
 from .boundaries.periodic import PeriodicImages
 from .case import Case
 from .case.flows import FLOWS
@@ -158,9 +159,12 @@ class System:
             if b.hydrostatic:
                 blocks.append(b.shape)
         self.wall_speed = 0.0
+        fluid_x = np.concatenate(xs)
+        mirrors = [np.zeros((len(fluid_x), 3))]
         for wall in case.walls:
             w = wall.body
             pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
+            mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
@@ -183,6 +187,7 @@ class System:
         x = np.concatenate(xs)
         ps = ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), np.concatenate(masses),
                          np.concatenate(kinds))
+        ps.add_field("mirror", np.concatenate(mirrors))  # wall particles' mirror images (no-slip walls)
         if self.conduction is not None:
             ps.add_field("T", np.concatenate(temps))
             ps.add_field("conducts", np.concatenate(conducts))

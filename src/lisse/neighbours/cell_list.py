@@ -139,6 +139,13 @@ class CellList:
         self.cells = self.cells[order]
         return order
 
+    def cells_of(self, points: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+        """The cell index of arbitrary points (N, 3), clamped into the grid like particles."""
+        if out is None or out.shape[0] != points.shape[0]:
+            out = np.empty(points.shape[0], dtype=np.int64)
+        cell_indices(points, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.grid.reach, out)
+        return out
+
     @property
     def args(self):
         """The arrays and sizes the compiled loops take: (cells, start, nx, ny, dim, reach)."""

@@ -1,7 +1,7 @@
 """Heat conduction through the SPH Laplacian (Cleary & Monaghan 1999, eq. 25; Monaghan 2005, eq. 5.4).
 
   dT_i/dt = sum_j m_j (rho_i + rho_j) / (rho_i rho_j) D (T_i - T_j) F_ij,
-  F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2) (<= 0),  eta^2 = 0.01 h^2,
+  F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2) (<= 0),  eta^2 = 1e-6 h^2 (0.01 h^2 would weaken it by ~2 %),
 
 for a uniform thermal diffusivity D = k / (rho c) [m^2/s] (Cleary & Monaghan's
 4 k_i k_j / (k_i + k_j) reduces to 2 k for one material; with rho_i = rho_j the factor is the
@@ -39,7 +39,7 @@ def conduction_rates(x, rho, mass, temp, kind, conducts, cells, start, nx, ny, d
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    eta2 = 0.01 * h * h
+    eta2 = 1e-6 * h * h
     for i in prange(x.shape[0]):
         if kind[i] != 0 or not conducts[i]:
             dtemp[i] = 0.0

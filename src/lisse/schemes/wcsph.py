@@ -9,7 +9,9 @@ For every particle i, over neighbours j within the kernel support (Monaghan 1994
 with v_ij = v_i - v_j, grad_i W_ij = (dW/dr) r_ij / r, Pi_ij the artificial viscosity
 (physics/viscosity.py), the delta-SPH term of physics/diffusion.py and, for laminar flow, the
 SPH Laplacian of Morris, Fox & Zhu (1997, eq. 8) with F_ij = r_ij . grad_i W_ij / (r_ij^2 + eta^2)
-and nu [m^2/s] the kinematic viscosity (mu_i + mu_j = nu (rho_i + rho_j)). Wall particles (dynamic
+and nu [m^2/s] the kinematic viscosity (mu_i + mu_j = nu (rho_i + rho_j)); here eta^2 = 1e-6 h^2
+(pairs closer than 1e-12 h are skipped anyway): the usual 0.01 h^2 makes the Laplacian about 2 %
+too weak on a lattice at h = 1.5 dp (Poiseuille flow 1.5 % too fast). Wall particles (dynamic
 boundary particles, Crespo et al. 2007) get only the continuity equation and no acceleration;
 fluid particles feel wall particles through the same pressure and viscous terms.
 
@@ -27,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
+from ..boundaries.no_slip import no_slip_velocity
 from ..kernels import Kernel
 from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import CellList, offsets, row_range
@@ -49,7 +52,7 @@ def particle_terms(p, rho, mass, pr, vol):
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
 def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
-                alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu,
+                alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw,
                 acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring).
 
@@ -59,12 +62,15 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
     the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
     approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
     diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
-    continuity_fluid = False leaves fluid drho to summation.
+    continuity_fluid = False leaves fluid drho to summation. nu > 0 adds the laminar viscosity,
+    with vw the velocity each neighbour enters it with (v for fluid; the no-slip velocity of
+    boundaries/no_slip.py for walls).
     """
     kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
     eta2 = 0.01 * h * h
+    eta2_lap = 1e-6 * h * h  # the Laplacian's: 0.01 h^2 would lower it by ~2 % at h = 1.5 dp
     gx, gy, gz = g[0], g[1], g[2]
     av = alpha * c0 * h
     for i in prange(x.shape[0]):
@@ -121,10 +127,10 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
                         a1 += s * r1
                         a2 += s * r2_
                         if nu > 0.0:  # laminar viscosity (Morris et al. 1997)
-                            lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2)
-                            a0 += lv * (vi0 - v[j, 0])
-                            a1 += lv * (vi1 - v[j, 1])
-                            a2 += lv * (vi2 - v[j, 2])
+                            lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2_lap)
+                            a0 += lv * (vi0 - vw[j, 0])
+                            a1 += lv * (vi1 - vw[j, 1])
+                            a2 += lv * (vi2 - vw[j, 2])
         if fluid_i:
             acc[i, 0] = a0 + gx
             acc[i, 1] = a1 + gy
@@ -169,7 +175,7 @@ class WCSPH:
 
     scalars = ()  # integrated fields besides x, v, rho
     scalar_rates = {}
-    reads = ("v", "rho", "mass", "kind")  # the fields `rates` reads besides x
+    reads = ("v", "rho", "mass", "kind", "mirror")  # the fields `rates` reads besides x
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)
@@ -209,6 +215,7 @@ class WCSPH:
             self.mu_max = np.zeros(n)
             self.pr = np.zeros(n)
             self.vol = np.zeros(n)
+            self.vw = np.zeros((n, 3))
             self._n = n
 
     def update_pressure(self, ps) -> None:
@@ -228,13 +235,21 @@ class WCSPH:
                               self._sigma / h**dim, inv_h, r2max, ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
         particle_terms(self.p, ps.rho, ps.mass, self.pr, self.vol)
+        nu = self.laminar.nu if self.laminar is not None else 0.0
+        vw = ps.v
+        if nu > 0.0:
+            vw = self.vw
+            off = ps.mirror
+            ref_cells = cl.cells_of(ps.x + off)
+            no_slip_velocity(ps.x, ps.v, ps.kind, off, ref_cells, cells, start, nx, ny, (0,) * dim, reach, self._ktag,
+                             inv_h, r2max, vw)
         d = self.diffusion
         dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
         hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
         wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
                     reach, self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
                     self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
-                    not isinstance(self.density, Summation), self.laminar.nu if self.laminar is not None else 0.0,
+                    not isinstance(self.density, Summation), nu, vw,
                     self.acc, self.drho, self.mu_max)
         return self.acc, self.drho
 

@@ -1,0 +1,135 @@
+"""The no-slip wall velocity seen by the viscous term (Adami, Hu & Adams 2012, eq. 23).
+
+A wall particle w enters the laminar viscosity with the velocity
+  v_w* = 2 v_w - v~(x_w + o_w),   v~(x) = sum_f v_f W(x - x_f) / sum_f W(x - x_f)   (Shepard, fluid f),
+v_w the wall's own (prescribed) velocity and x_w + o_w the wall particle's mirror image through the
+wall surface (the reference point of Marrone et al. 2011; o_w = 0 where the surface is not known,
+which is Adami et al.'s form), v~ here a first-order moving-least-squares fit rather than Shepard's
+average, so that a linear profile is extended exactly. The fluid velocity is thereby extended antisymmetrically through
+the wall, so the velocity vanishes (relative to the wall) at the wall surface. Without it (wall
+particles entering with v_w) a channel is effectively 1.5 dp wider: Poiseuille flow at L = 40 dp
+runs 7 % too fast; with o_w = 0, 1.7 % too fast at any dp (deep wall layers are under-extrapolated).
+A wall particle with no fluid near its reference point keeps v_w.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..kernels.dispatch import shape_f
+from ..neighbours.cell_list import offsets, row_range
+
+
+@njit(cache=True)
+def _solve_first(m, b, k):
+    """Solve the k x k system m a = b (b: k x 3) by Gauss-Jordan elimination with partial pivoting,
+    in place; returns False when m is (nearly) singular. The solution's first row is in b[0]."""
+    scale = 0.0
+    for r in range(k):
+        scale = max(scale, abs(m[r, r]))
+    for c in range(k):
+        p = c
+        for r in range(c + 1, k):
+            if abs(m[r, c]) > abs(m[p, c]):
+                p = r
+        if abs(m[p, c]) <= 1e-10 * scale:
+            return False
+        if p != c:
+            for q in range(k):
+                m[c, q], m[p, q] = m[p, q], m[c, q]
+            for q in range(3):
+                b[c, q], b[p, q] = b[p, q], b[c, q]
+        for r in range(k):
+            if r != c:
+                f = m[r, c] / m[c, c]
+                for q in range(c, k):
+                    m[r, q] -= f * m[c, q]
+                for q in range(3):
+                    b[r, q] -= f * b[c, q]
+    for q in range(3):
+        b[0, q] /= m[0, 0]
+    return True
+
+
+@njit(cache=True, parallel=True, fastmath=True)
+def no_slip_velocity(x, v, kind, offset, ref_cells, cells, start, nx, ny, dtag, reach, ktag, inv_h, r2max, out):
+    """out = v for fluid particles; for wall particles 2 v_w - v(x_w + o_w), the fluid velocity at
+    the reference point by a first-order moving-least-squares fit (exact for a linear velocity
+    field; Shepard's average where the fit is singular). ref_cells: the cell of each x_w + o_w."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    k = dim + 1
+    ry, rz = offsets(dim, reach)
+    for i in prange(x.shape[0]):
+        if kind[i] == 0:
+            for d in range(3):
+                out[i, d] = v[i, d]
+            continue
+        m = np.zeros((k, k))
+        b = np.zeros((k, 3))
+        cell = ref_cells[i]
+        p = np.empty(3)
+        for d in range(3):
+            p[d] = x[i, d] + offset[i, d]
+        dx = np.zeros(k)
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    if kind[j] != 0:
+                        continue
+                    rr = 0.0
+                    dx[0] = 1.0
+                    for d in range(dim):
+                        t = x[j, d] - p[d]
+                        dx[d + 1] = t
+                        rr += t * t
+                    if rr >= r2max:
+                        continue
+                    w = shape_f(kcode, rr**0.5 * inv_h)
+                    for a in range(k):
+                        for c in range(k):
+                            m[a, c] += w * dx[a] * dx[c]
+                        for q in range(3):
+                            b[a, q] += w * dx[a] * v[j, q]
+        if m[0, 0] <= 0.0:
+            for d in range(3):
+                out[i, d] = v[i, d]
+            continue
+        shep0, shep1, shep2 = b[0, 0] / m[0, 0], b[0, 1] / m[0, 0], b[0, 2] / m[0, 0]
+        if _solve_first(m, b, k):
+            shep0, shep1, shep2 = b[0, 0], b[0, 1], b[0, 2]
+        out[i, 0] = 2.0 * v[i, 0] - shep0
+        out[i, 1] = 2.0 * v[i, 1] - shep1
+        out[i, 2] = 2.0 * v[i, 2] - shep2
+
+
+def mirror_offsets(body, pts: np.ndarray, fluid: np.ndarray, reach: float) -> np.ndarray:
+    """o_w for the wall particles `pts` (N, dim) of a wall body: twice the vector to the nearest
+    point of the wetted surface. A Tank's surface is its interior box; a solid Box's wetted faces
+    are those with fluid within `reach` in front of them at the start; other shapes get 0."""
+    from ..geometry import Box, Tank
+
+    n, dim = pts.shape
+    out = np.zeros((n, 3))
+    if isinstance(body, Tank):
+        lo, hi = np.asarray(body.lo, float), np.asarray(body.hi, float)
+        out[:, :dim] = 2.0 * (np.clip(pts, lo, hi) - pts)
+        return out
+    if not isinstance(body, Box) or len(fluid) == 0:
+        return out
+    lo, hi = np.asarray(body.lo, float), np.asarray(body.hi, float)
+    best = np.full(n, np.inf)
+    for d in range(dim):
+        others = [k for k in range(dim) if k != d]
+        beside = np.all((fluid[:, others] >= lo[others] - reach) & (fluid[:, others] <= hi[others] + reach), axis=1)
+        for face, sign in ((lo[d], -1.0), (hi[d], 1.0)):
+            ahead = sign * (fluid[:, d] - face)
+            if not np.any(beside & (ahead > 0) & (ahead < reach)):
+                continue  # no fluid in front of this face
+            dist = np.abs(face - pts[:, d])
+            closer = dist < best
+            best[closer] = dist[closer]
+            out[closer] = 0.0
+            out[closer, d] = 2.0 * (face - pts[closer, d])
+    return out
