@@ -202,6 +202,7 @@ class Simulation:
         while self.t < case.t_end * (1 - 1e-12):
             system.begin_step()
             dt = self.integrator.step(system, self.t, case.t_end - self.t)
+            system.end_step(dt)
             self.dt = dt
             self.t += dt
             self.step += 1

@@ -23,6 +23,7 @@ from .physics.density import Continuity, Summation
 from .physics.diffusion import DeltaSPH
 from .physics.eos import Tait
 from .physics.conduction import HeatConduction, conduction_rates
+from .physics.shifting import ParticleShifting, shifting_displacement
 from .physics.viscosity import ArtificialViscosity, LaminarViscosity
 from .schemes.wcsph import WCSPH
 
@@ -75,6 +76,7 @@ class System:
                 laminar=laminar,
             )
         self.conduction = HeatConduction(case.diffusivity) if case.diffusivity > 0 else None
+        self.shifting = ParticleShifting(case.shifting) if case.shifting > 0 else None
         self.boundary = DynamicBoundary()
         self.layers = self.boundary.layers(self.scheme.radius, dp)
         self.particles = self._make_particles()
@@ -248,6 +250,26 @@ class System:
         if self.conduction is not None:
             self.scalar_rates["T"] = per.restrict(self._conduction(view, per.cell_list))
         return per.restrict(acc), per.restrict(drho)
+
+    def end_step(self, dt: float) -> None:
+        """After a step: particle shifting, if the case asks for it (physics/shifting.py)."""
+        if self.shifting is None:
+            return
+        ps = self.particles
+        if self.periodic is None:
+            self.sort()
+            view, cl = ps, self.cell_list
+        else:
+            self.periodic.wrap(ps.x)
+            self.sort()
+            view, cl = self.periodic.extend(ps, ("v", "rho", "mass", "kind")), self.periodic.cell_list
+        cells, start, nx, ny, dim, reach = cl.args
+        k, h = self.scheme.kernel, self.case.h
+        dr = np.empty((view.n, 3))
+        shifting_displacement(view.x, view.v, view.rho, view.mass, view.kind, cells, start, nx, ny, (0,) * dim,
+                              reach, k.tag(dim), k.sigma_d(dim) / h**dim, k.sigma_d(dim) / h ** (dim + 2), 1.0 / h, h,
+                              k.radius(h) ** 2, self.shifting.coefficient, dt, dr)
+        ps.x += dr if self.periodic is None else self.periodic.restrict(dr)
 
     def _ensure_reach(self) -> None:
         """Grow the cell grid when the kernel support grew (adaptive h of the gas scheme)."""

@@ -96,8 +96,8 @@ class Case:
     beta: float = opt(0.0, "-", "quadratic (von Neumann-Richtmyer) coefficient of the artificial viscosity")
     background_pressure: float = opt(0.0, "Pa", "constant added to the Tait pressure (closed, periodic domains "
                                      "without a free surface)")
-    shifting: float = opt(0.0, "-", "particle shifting coefficient A of Lind et al. (2012), dr = -A h^2 grad C "
-                          "per step; 0 switches it off (try 2 for periodic flows)")
+    shifting: float = opt(0.0, "-", "particle shifting coefficient A (Lind et al. 2012; Skillen et al. 2013): "
+                          "dr = -A h |v| dt grad C after each step; 0 switches it off (try 2 for periodic flows)")
     diffusivity: float = opt(0.0, "m^2/s", "thermal diffusivity k / (rho c) of heat conduction (Cleary & "
                              "Monaghan 1999); 0 switches conduction off")
     gamma: float = opt(1.4, "-", "ratio of specific heats of the gas scheme's ideal gas")

@@ -38,7 +38,7 @@ from dataclasses import MISSING, fields
 from pathlib import Path
 
 from ..geometry import Box, Circle, Cylinder, Difference, Polygon, StlSolid, Tank
-from ..probes import ColumnHeight, MaxHeight, SurgeFront, WallPressure
+from ..probes import ColumnHeight, KineticEnergy, MaxHeight, MaxSpeed, SurgeFront, WallPressure
 from .model import Case, CaseError, FluidBlock, Wall
 
 if sys.version_info >= (3, 11):
@@ -47,7 +47,7 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight,
-               "max_height": MaxHeight}
+               "max_height": MaxHeight, "max_speed": MaxSpeed, "kinetic_energy": KineticEnergy}
 _SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
                  "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
                  "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
