@@ -15,8 +15,9 @@ def report(case):
 
 def test_builtin_cases_are_sound():
     for name in lisse.BUILTIN:
-        r = report(lisse.builtin_case(name, dp=0.05))
-        assert r.ok, r.problems
+        case = lisse.builtin_case(name)
+        r = report(case.with_overrides(dp=2 * case.dp))  # at half the resolution, to keep the test quick
+        assert r.ok, (name, r.problems)
 
 
 def test_too_coarse_is_refused():

@@ -133,6 +133,7 @@ class Simulation:
         ps = self.system.particles
         ps.fields = {k: np.ascontiguousarray(v) for k, v in fields.items()}
         ps._spare.clear()
+        self.system.restored()
         self.t, self.step, self.dt = float(meta["t"]), int(meta["step"]), float(meta["dt"])
         self.dt_first = meta["dt_first"]
         self.dt_min = meta["dt_min"] if meta["dt_min"] is not None else np.inf

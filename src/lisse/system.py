@@ -66,6 +66,12 @@ class System:
                                     gamma=case.gamma, gravity=_vec3(case.gravity, dim),
                                     viscosity=ArtificialViscosity(case.alpha, case.beta),
                                     heat=(case.heat_g1, case.heat_g2), adaptive_h=case.adaptive_h)
+        elif case.scheme == "tvf":
+            from .schemes.tvf import TransportVelocity
+
+            self.scheme = TransportVelocity(kernel=kernel, h=case.h, rho0=case.rho0, c0=case.sound_speed, dim=dim,
+                                            nu=case.nu if laminar is not None else 0.0,
+                                            background=case.background_pressure, gravity=_vec3(case.gravity, dim))
         else:
             eos = Tait(case.rho0, case.sound_speed, background=case.background_pressure)
             self.scheme = WCSPH(
@@ -84,6 +90,8 @@ class System:
         self.scalar_rates: dict[str, np.ndarray] = {}
         # fluid density recomputed by summation at each evaluation: integrators leave it alone
         self.summed_density = "rho" in self.scheme.writes
+        # particles move with a transport velocity (the tvf scheme): the integrator adds dt/2 a~ to the drift
+        self.transport = getattr(self.scheme, "transport", False)
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
@@ -104,6 +112,7 @@ class System:
             raise CaseError(f"dp: {dp!r} with a domain of {np.round(hi - lo, 6).tolist()} m needs {grid.n_cells:.3g} "
                             f"cells, more than {MAX_CELLS:.0e}; use a larger dp")
         self.cell_list = CellList(grid)
+        self._radius0 = self.scheme.radius
         self.bulk_neighbours = self._bulk_neighbours()
         self.n_escaped = 0
         self.escaped_ids: list[int] = []
@@ -135,10 +144,13 @@ class System:
         g = case.g_norm
         xs, vs, rhos, kinds, masses, temps, conducts, states = [], [], [], [], [], [], [], []
         blocks = []
+        rng = np.random.default_rng(20261214)  # jitter: fixed seed, so a case repeats exactly
         for b in case.fluids:
             rho_b = b.density if b.density is not None else case.rho0
             spacing = scheme.spacing(dp, rho_b)
             pts = b.shape.fill(spacing)
+            if case.jitter > 0:
+                pts = pts + rng.uniform(-case.jitter, case.jitter, pts.shape) * spacing
             if len(pts) == 0:
                 from .case import CaseError
                 raise CaseError(f"fluids: block {b.shape} holds no particle at dp = {dp}")
@@ -235,6 +247,8 @@ class System:
         if self.periodic is None:
             self.sort()
             acc, drho = self.scheme.rates(ps, self.cell_list)
+            if self.transport:
+                self.transport_acc = self.scheme.transport_acc
             self.scalar_rates = dict(self.scheme.scalar_rates)
             if self.conduction is not None:
                 self.scalar_rates["T"] = self._conduction(ps, self.cell_list)
@@ -243,10 +257,12 @@ class System:
         per.wrap(ps.x)
         self.sort()
         view = per.extend(ps, self.scheme.reads + (("T", "conducts") if self.conduction is not None else ()))
-        acc, drho = self.scheme.rates(view, per.cell_list)
+        acc, drho = self.scheme.rates(view, per.cell_list, sync=per.sync)
         for name in self.scheme.writes:  # fields the scheme recomputes (summation density, h)
             per.restrict(view.fields[name], out=ps.fields[name])
         self.scalar_rates = {k: per.restrict(a) for k, a in self.scheme.scalar_rates.items()}
+        if self.transport:
+            self.transport_acc = per.restrict(self.scheme.transport_acc)
         if self.conduction is not None:
             self.scalar_rates["T"] = per.restrict(self._conduction(view, per.cell_list))
         return per.restrict(acc), per.restrict(drho)
@@ -272,15 +288,25 @@ class System:
         ps.x += dr if self.periodic is None else self.periodic.restrict(dr)
 
     def _ensure_reach(self) -> None:
-        """Grow the cell grid when the kernel support grew (adaptive h of the gas scheme)."""
+        """Grow the cell grid when the kernel support grew (adaptive h of the gas scheme), in steps
+        of 1.25 x the first radius, so a resumed run picks the same grid as an uninterrupted one."""
         r = self.scheme.radius
         g = self.cell_list.grid
         if r <= g.cell_size * g.reach * (1 + 1e-12):
             return
+        r0 = self._radius0
+        k = int(np.ceil(np.log(r / r0) / np.log(1.25) - 1e-12))
+        grown = r0 * 1.25**k
         lo, hi = self.domain
-        self.cell_list = CellList(Grid.covering(lo, hi, 1.25 * r, self.dim))
+        self.cell_list = CellList(Grid.covering(lo, hi, grown, self.dim))
         if self.periodic is not None:
-            self.periodic = PeriodicImages(self.case.periodic, lo, hi, 1.25 * r, self.dim)
+            self.periodic = PeriodicImages(self.case.periodic, lo, hi, grown, self.dim)
+
+    def restored(self) -> None:
+        """After a checkpoint replaced the particle fields: bring derived state up to date."""
+        if "h" in self.particles.fields and hasattr(self.scheme, "h_max"):
+            self.scheme.h_max = float(self.particles.h.max())
+        self._ensure_reach()
 
     def _conduction(self, ps, cl) -> np.ndarray:
         cells, start, nx, ny, dim, reach = cl.args

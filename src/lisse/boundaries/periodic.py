@@ -91,7 +91,15 @@ class PeriodicImages:
         fields["x"] = xe
         self.real_pos = np.nonzero(real)[0]
         self.real_idx = idx[self.real_pos]
+        self.idx = idx
         return FieldView(fields)
+
+    def sync(self, *arrays: np.ndarray) -> None:
+        """Give the images the values their real particles have in these extended-set arrays
+        (after a pass that computed them for every entry: an image's own sum is truncated)."""
+        for a in arrays:
+            real = self.restrict(a)
+            a[:] = real[self.idx]
 
     def restrict(self, a: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The rows of an extended-set array `a` that belong to the real particles, in their order."""

@@ -17,7 +17,7 @@ from ..kernels import KERNELS
 DENSITY_MODELS = ("continuity", "summation")
 BOUNDARY_MODELS = ("dynamic",)
 VISCOSITY_MODELS = ("artificial", "laminar")
-SCHEMES = ("wcsph", "gas")
+SCHEMES = ("wcsph", "tvf", "gas")
 AXES = ("x", "y", "z")
 
 
@@ -88,16 +88,21 @@ class Case:
     alpha: float = opt(0.02, "-", "Monaghan artificial viscosity coefficient")
     delta: float = opt(0.1, "-", "delta-SPH density diffusion (Fourtakas hydrostatic correction); 0 switches it off")
     boundary: str = opt("dynamic", "", "wall treatment: " + ", ".join(BOUNDARY_MODELS))
-    scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait) or gas (ideal gas, "
+    scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait), tvf (the transport-"
+                      "velocity formulation of Adami et al. 2013, for closed or periodic flows) or gas (ideal gas, "
                       "summation density, energy equation)")
     viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
                          "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
     nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
     beta: float = opt(0.0, "-", "quadratic (von Neumann-Richtmyer) coefficient of the artificial viscosity")
-    background_pressure: float = opt(0.0, "Pa", "constant added to the Tait pressure (closed, periodic domains "
-                                     "without a free surface)")
+    background_pressure: float = opt(0.0, "Pa", "wcsph: a constant added to the Tait pressure (closed domains "
+                                     "without a free surface); tvf: the background pressure p_b of the transport "
+                                     "velocity (0: rho0 c0^2)")
     shifting: float = opt(0.0, "-", "particle shifting coefficient A (Lind et al. 2012; Skillen et al. 2013): "
                           "dr = -A h |v| dt grad C after each step; 0 switches it off (try 2 for periodic flows)")
+    jitter: float = opt(0.0, "-", "random start displacement of fluid particles, uniform in +-jitter dp per axis "
+                        "(a fixed seed: runs repeat); breaks the lattice's exact symmetry, on which particles on a "
+                        "stagnation line can never leave it")
     diffusivity: float = opt(0.0, "m^2/s", "thermal diffusivity k / (rho c) of heat conduction (Cleary & "
                              "Monaghan 1999); 0 switches conduction off")
     gamma: float = opt(1.4, "-", "ratio of specific heats of the gas scheme's ideal gas")
@@ -132,7 +137,7 @@ class Case:
                 bad(name, v, "a finite number > 0")
         if self.cfl > 1.0:
             bad("cfl", self.cfl, "a number in (0, 1]")
-        for name in ("alpha", "delta", "nu", "beta", "background_pressure", "shifting", "diffusivity",
+        for name in ("alpha", "delta", "nu", "beta", "background_pressure", "shifting", "diffusivity", "jitter",
                      "heat_g1", "heat_g2"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
@@ -151,6 +156,8 @@ class Case:
             bad("viscosity", self.viscosity, ", ".join(VISCOSITY_MODELS))
         if self.viscosity == "laminar" and self.nu <= 0:
             bad("nu", self.nu, "a kinematic viscosity > 0 with viscosity = \"laminar\"")
+        if self.jitter >= 0.5:
+            bad("jitter", self.jitter, "a fraction of dp in [0, 0.5)")
         if not (isinstance(self.gamma, (int, float)) and math.isfinite(self.gamma) and self.gamma > 1):
             bad("gamma", self.gamma, "a number > 1")
         for a in self.periodic:
@@ -164,6 +171,8 @@ class Case:
             bad("domain", self.domain, f"a {self.dim}D box")
         if not isinstance(self.integrator, str) or self.integrator not in INTEGRATORS:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
+        if self.scheme == "tvf" and self.integrator != "leapfrog":
+            bad("integrator", self.integrator, "leapfrog with scheme = \"tvf\" (it moves particles with the transport velocity)")
         if not isinstance(self.frames, int) or self.frames < 1:
             bad("frames", self.frames, "an integer >= 1")
         for name in ("probe_every", "checkpoint_every"):
@@ -196,7 +205,7 @@ class Case:
             for k, b in enumerate(self.fluids):
                 if b.pressure is None:
                     bad(f"fluids[{k}].pressure", None, "an initial pressure for each block of the gas scheme")
-        if self.c0 is None and self.g_norm == 0 and self.scheme == "wcsph":
+        if self.c0 is None and self.g_norm == 0 and self.scheme != "gas":
             bad("c0", None, "a speed of sound when there is no gravity")
 
     # -- derived quantities -----------------------------------------------------------------

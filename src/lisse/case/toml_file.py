@@ -53,7 +53,7 @@ _SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_en
                  "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
                  "frames": int, "probe_every": float, "checkpoint_every": float, "scheme": str, "viscosity": str,
                  "nu": float, "beta": float, "background_pressure": float, "shifting": float, "diffusivity": float,
-                 "gamma": float, "heat_g1": float, "heat_g2": float, "adaptive_h": bool}
+                 "gamma": float, "jitter": float, "heat_g1": float, "heat_g2": float, "adaptive_h": bool}
 _TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 

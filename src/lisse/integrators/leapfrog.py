@@ -7,7 +7,8 @@ With the rates (a^n, D^n) kept from the end of the previous step:
   rates at x^{n+1} with the predicted v* = v^n + dt a^n, rho* = rho^n + dt D^n -> a^{n+1}, D^{n+1},
   kick:   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}, rho^{n+1} = rho^{n+1/2} + dt/2 D^{n+1}.
 Second order and time-reversible for the conservative forces; the viscous and diffusive terms
-see predicted values. Half the cost of the two-evaluation symplectic scheme.
+see predicted values. With a transport velocity (the tvf scheme) the drift uses
+v~ = v^{n+1/2} + dt/2 a~^n instead of v^{n+1/2} (Adami, Hu & Adams 2013, sec. 3.3). Half the cost of the two-evaluation symplectic scheme.
 """
 from __future__ import annotations
 
@@ -57,6 +58,8 @@ class Leapfrog:
         for name, like in (("v_half", ps.v), ("rho_half", ps.rho), ("acc_n", ps.v), ("drho_n", ps.rho)):
             if name not in ps.fields:
                 ps.add_field(name, np.zeros_like(like))
+        if system.transport and "acc_tv_n" not in ps.fields:  # the transport-velocity acceleration a~
+            ps.add_field("acc_tv_n", np.zeros_like(ps.v))
         for f in system.scalars:  # temperature, internal energy: kicked like the density
             for name in (f + "_half", f + "_rate_n"):
                 if name not in ps.fields:
@@ -77,11 +80,16 @@ class Leapfrog:
             ps.drho_n[:] = drho
             for f, rate in system.scalar_rates.items():
                 ps.fields[f + "_rate_n"][:] = rate
+            if system.transport:
+                ps.acc_tv_n[:] = system.transport_acc
             self._limits = system.time_step_limits()
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
         _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind, system.summed_density)
+        if system.transport:  # drift with v~ = v_half + dt/2 a~ (Adami et al. 2013), v~ - v for the extra stress
+            ps.v_shift[:] = 0.5 * dt * ps.acc_tv_n
+            ps.x[:] += dt * ps.v_shift
         for f in system.scalars:
             a, half, rate = ps.fields[f], ps.fields[f + "_half"], ps.fields[f + "_rate_n"]
             half[:] = a + 0.5 * dt * rate
@@ -94,5 +102,7 @@ class Leapfrog:
         for f, rate in system.scalar_rates.items():
             ps.fields[f][:] = ps.fields[f + "_half"] + 0.5 * dt * rate
             ps.fields[f + "_rate_n"][:] = rate
+        if system.transport:
+            ps.acc_tv_n[:] = system.transport_acc
         system.constrain(t + dt)
         return dt

@@ -243,7 +243,8 @@ class GasScheme:
         self._buffers(ps.n)
         ideal_gas_state(ps.rho, ps.e, self.gamma, self.p, self.c)
 
-    def rates(self, ps, cl):
+    def rates(self, ps, cl, sync=None):
+        """sync(*arrays): makes periodic images take their real particles' values (None: no images)."""
         self._buffers(ps.n)
         cells, start, nx, ny, dim, reach = cl.args
         dtag = (0,) * dim
@@ -251,6 +252,8 @@ class GasScheme:
         gas_density(ps.x, ps.v, ps.mass, ps.kind, ps.h, cells, start, nx, ny, dtag, reach, self._ktag, self._sigma,
                     sup, self.h_over_dp, self.adaptive_h, self.iterations if self.adaptive_h else 1, ps.rho,
                     self.divv)
+        if sync is not None:
+            sync(ps.rho, ps.h, self.divv)
         self.h_max = float(ps.h.max())
         ideal_gas_state(ps.rho, ps.e, self.gamma, self.p, self.c)
         g1, g2 = self.heat

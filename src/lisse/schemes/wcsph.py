@@ -223,8 +223,9 @@ class WCSPH:
         self._buffers(ps.n)
         self.eos.state(ps.rho, self.p, self.c)
 
-    def rates(self, ps, cl: CellList):
-        """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max."""
+    def rates(self, ps, cl: CellList, sync=None):
+        """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max.
+        sync(*arrays): makes periodic images take their real particles' values (None: no images)."""
         self._buffers(ps.n)
         cells, start, nx, ny, dim, reach = cl.args
         h = self.h
@@ -233,6 +234,8 @@ class WCSPH:
         if isinstance(self.density, Summation):
             summation_density(ps.x, ps.mass, ps.kind, cells, start, nx, ny, dim, reach, self._ktag,
                               self._sigma / h**dim, inv_h, r2max, ps.rho)
+            if sync is not None:
+                sync(ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
         particle_terms(self.p, ps.rho, ps.mass, self.pr, self.vol)
         nu = self.laminar.nu if self.laminar is not None else 0.0
