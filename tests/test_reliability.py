@@ -169,3 +169,21 @@ def test_existing_run_folder_is_not_overwritten(tmp_path):
                        text=True, timeout=120)
     assert r.returncode == 2 and "--overwrite" in r.stderr
     assert (out / "summary.json").read_text() == "{}"
+
+
+@pytest.mark.parametrize("name, overrides, extra", [
+    ("sod", dict(dp=0.0028, checkpoint_every=0.05), ("e", "h")),  # gas scheme: energy and adaptive h
+    ("taylor-green", dict(dp=0.05, t_end=0.2, checkpoint_every=0.05), ()),  # periodic, transport velocity
+    ("heat-1d", dict(checkpoint_every=1.0), ("T",)),  # conduction
+])
+def test_resume_is_bit_identical_for_every_scheme(tmp_path, name, overrides, extra):
+    case = lisse.builtin_case(name, **overrides)
+    Simulation(case).run(tmp_path / "unbroken")
+    out = tmp_path / "broken"
+    with pytest.raises(Interrupted):
+        Simulation(case).run(out, callbacks=[InterruptAt(0.55 * case.t_end)])
+    Simulation(case, threads=1).run(out, resume=True)
+    a, b = final_fields(out), final_fields(tmp_path / "unbroken")
+    assert_same_state(a, b)
+    for k in extra:
+        assert np.array_equal(a[0][k], b[0][k]), k

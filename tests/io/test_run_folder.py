@@ -62,3 +62,18 @@ def test_load_run(small_run):
     assert np.all(f0["v"] == 0.0)
     with pytest.raises(FileNotFoundError):
         lisse.load_run(out / "nothing")
+
+
+@pytest.mark.parametrize("name, field", [("sod", "energy"), ("heat-1d", "temperature")])
+def test_1d_frames_with_their_extra_fields(tmp_path, name, field):
+    case = lisse.builtin_case(name, t_end=lisse.builtin_case(name).t_end / 10)
+    res = lisse.Simulation(case).run(tmp_path / name)
+    entries = read_pvd(tmp_path / name / "particles.pvd")
+    m = meshio.read(entries[-1][1])
+    ps = res.system.particles
+    order = ps.by_id()
+    assert np.allclose(m.points[:, 0], ps.x[order, 0], rtol=0, atol=0)
+    assert np.all(m.points[:, 1:] == 0.0)
+    key = {"energy": "e", "temperature": "T"}[field]
+    assert np.array_equal(np.ravel(m.point_data[field]), ps.fields[key][order])
+    assert key in lisse.load_run(tmp_path / name).frame(-1)
