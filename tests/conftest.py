@@ -1,3 +1,4 @@
+import numpy as np
 import pytest
 
 import lisse
@@ -9,3 +10,22 @@ def small_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("run") / "hydrostatic"
     res = lisse.run("hydrostatic", out=out, dp=1 / 15, t_end=0.05, frames=5)
     return out, res
+
+
+def _assert_picture(path, min_colours=20):
+    """A readable PNG/GIF with content: many colours, and no colour covering almost everything."""
+    from PIL import Image
+
+    with Image.open(path) as im:
+        im.verify()
+    with Image.open(path) as im:
+        rgb = np.asarray(im.convert("RGB"))
+    assert rgb.shape[0] > 100 and rgb.shape[1] > 100
+    colours, counts = np.unique(rgb.reshape(-1, 3), axis=0, return_counts=True)
+    assert len(colours) >= min_colours, len(colours)
+    assert counts.max() < 0.99 * counts.sum()  # not a blank canvas: over 1 % of the pixels drawn
+
+
+@pytest.fixture
+def assert_picture():
+    return _assert_picture

@@ -1,4 +1,5 @@
-"""The command line: `lisse run NAME`, `lisse cases`.
+"""The command line: `lisse run NAME`, `lisse check`, `lisse cases`, `lisse validate`, and the
+pictures of a run: `lisse plot`, `lisse animate`, `lisse probes`.
 
 Bad input gives one line naming the field, the value and what is allowed, and exit code 2.
 """
@@ -35,6 +36,23 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("case", help="name of a built-in case or path to a .toml case file")
     k.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a case field")
     k.add_argument("--no-timing", action="store_true", help="skip measuring the throughput on this machine")
+
+    v = sub.add_parser("validate", help="run the validation cases against their references; write a report")
+    v.add_argument("names", nargs="*", metavar="NAME", help="validation cases (default: all)")
+    v.add_argument("--quick", action="store_true", help="reduced resolutions (a few minutes)")
+    v.add_argument("--out", default="validation", help="report folder (default: validation)")
+    v.add_argument("--threads", type=int, default=None, help="threads for the compiled loops (default: all cores)")
+
+    for name, what in (("plot", "a PNG snapshot of a field"), ("animate", "a GIF or MP4 of a field through the run"),
+                       ("probes", "a PNG of the probe series")):
+        q = sub.add_parser(name, help=f"{what} of a run folder")
+        q.add_argument("run", help="run folder (written by `lisse run`)")
+        q.add_argument("--out", help="output file (default: in the run folder)")
+        if name != "probes":
+            q.add_argument("--field", default="pressure" if name == "plot" else "speed",
+                           help="pressure, speed, density, temperature or energy")
+        if name == "plot":
+            q.add_argument("--time", type=float, default=None, help="the frame nearest this time [s] (default: last)")
 
     c = sub.add_parser("cases", help="list the built-in cases")
     c.add_argument("--show", metavar="NAME", help="print the case's TOML, to copy and edit")
@@ -96,6 +114,29 @@ def _run(args) -> int:
     return 0
 
 
+def _picture(args) -> int:
+    from .io import load_run
+    from .viz import animate_run, plot_frame, plot_probes
+
+    try:
+        run = load_run(args.run)
+    except FileNotFoundError as e:
+        raise CaseError(f"run: {e}") from None
+    folder = Path(args.run)
+    try:
+        if args.command == "plot":
+            t = "last" if args.time is None else f"t{args.time:g}"
+            out = plot_frame(run, args.out or folder / f"{args.field}_{t}.png", args.field, args.time)
+        elif args.command == "animate":
+            out = animate_run(run, args.out or folder / f"{args.field}.gif", args.field)
+        else:
+            out = plot_probes(run, args.out or folder / "probes.png")
+    except ValueError as e:
+        raise CaseError(str(e)) from None
+    print(out)
+    return 0
+
+
 RUN_FILES = ("particles.pvd", "probes.csv", "summary.json", "checkpoint.h5", "last_good.h5", "blowup.json",
              "escaped.csv")
 
@@ -114,6 +155,12 @@ def main(argv=None) -> int:
             return _run(args)
         if args.command == "check":
             return _check(args)
+        if args.command == "validate":
+            from .validate.runner import main as validate_main
+
+            return validate_main(args)
+        if args.command in ("plot", "animate", "probes"):
+            return _picture(args)
         if args.command == "cases":
             if args.show:
                 print(case_to_toml(builtin_case(args.show)), end="")

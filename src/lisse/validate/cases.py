@@ -1,0 +1,350 @@
+"""The validation cases: each runs built-in cases, measures them against their reference and
+draws one figure of simulation against reference. `lisse validate` (runner.py) runs them and
+writes the report (report.py).
+
+Every case has a full resolution (the built-in case, as users run it) and a quick one (reduced,
+for CI); thresholds are the targets of the full resolution unless a metric says otherwise.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..cases import builtin_case
+from ..io import load_run
+from ..simulation import Simulation
+from ..viz.snapshot import figure_module
+from .channel_flow import couette, poiseuille, profile_error
+from .heat import two_halves
+from .reference import MARTIN_MOYCE_TABLE2, dam_break_front_error, load_reference
+from .riemann import State, sample
+from .shock_tube import SOD_LEFT, SOD_RIGHT, shock_tube_errors
+
+
+@dataclass
+class Metric:
+    name: str
+    value: float
+    threshold: float
+    op: str = "<="  # value op threshold passes
+    unit: str = ""
+
+    @property
+    def passed(self) -> bool:
+        if not math.isfinite(self.value):
+            return False
+        return self.value <= self.threshold if self.op == "<=" else self.value >= self.threshold
+
+
+@dataclass
+class Outcome:
+    case: str
+    metrics: list[Metric]
+    figures: list[Path]
+    particles: int
+    wall_s: float
+    resolution: str
+    notes: str = ""
+
+    @property
+    def passed(self) -> bool:
+        return all(m.passed for m in self.metrics)
+
+
+@dataclass
+class Context:
+    out: Path  # the report folder
+    quick: bool
+    threads: int | None = None
+    runs: dict = field(default_factory=dict)
+
+    def simulate(self, name: str, tag: str = "", **overrides):
+        """Run the built-in case `name` with overrides into out/runs/NAME[-TAG]; (result, run, seconds)."""
+        folder = self.out / "runs" / (name + (f"-{tag}" if tag else ""))
+        case = builtin_case(name, **overrides)
+        t0 = time.perf_counter()
+        result = Simulation(case, threads=self.threads).run(folder, progress=False)
+        return result, load_run(folder), time.perf_counter() - t0
+
+    def figure(self, name: str) -> Path:
+        (self.out / "figures").mkdir(parents=True, exist_ok=True)
+        return self.out / "figures" / f"{name}.png"
+
+
+def _save(fig, path: Path) -> Path:
+    plt = figure_module()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _n(result) -> int:
+    return int(result.summary["n_fluid"] + result.summary["n_boundary"])
+
+
+# -- hydrostatic ----------------------------------------------------------------------------------
+def hydrostatic(ctx: Context) -> Outcome:
+    rho0, g, H = 1000.0, 9.81, 1.0
+    kw = dict(dp=1 / 21, t_end=4.0) if ctx.quick else {}
+    res, run, wall = ctx.simulate("hydrostatic", **kw)
+    t, p = run.probes["t"], run.probes["bottom"]
+    t_end = res.summary["t_end"]
+    mean = float(p[t >= t_end - 1.0].mean())
+    ps = res.system.particles
+    vmax = float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, p, lw=1, label="lisse: floor gauge `bottom`")
+    ax.axhline(rho0 * g * H, color="k", ls="--", label="rho0 g H = 9810 Pa")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("pressure [Pa]")
+    ax.set_ylim(0.9 * rho0 * g * H, 1.1 * rho0 * g * H)
+    ax.legend()
+    ax.set_title("hydrostatic tank: floor pressure")
+    return Outcome("hydrostatic", [
+        Metric(f"floor pressure error, mean over the last 1 s", abs(mean / (rho0 * g * H) - 1) * 100, 1.0, unit="%"),
+        Metric("largest speed at the end / sqrt(g H)", vmax / math.sqrt(g * H) * 100, 1.0, unit="%"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("hydrostatic"))], _n(res), wall, f"dp = {res.summary['dp']:.4g} m, t_end = {t_end:g} s")
+
+
+# -- dam break ------------------------------------------------------------------------------------
+def dam_break(ctx: Context) -> Outcome:
+    kw = dict(dp=0.035, t_end=0.75) if ctx.quick else {}
+    res, run, wall = ctx.simulate("dam-break", **kw)
+    err = dam_break_front_error(run.probes["t"], run.probes["front"])
+    ref = load_reference(MARTIN_MOYCE_TABLE2)
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 4))
+    T = run.probes["t"] * math.sqrt(2 * 9.81 / 1.0)
+    ax.plot(T, run.probes["front"] / 1.0, label=f"lisse, dp = {res.summary['dp']:g} m")
+    ax.plot(ref["T"], ref["Z"], "ko", ms=4, label="Martin & Moyce (1952), Table 2")
+    ax.set_xlim(0, 3.2)
+    ax.set_ylim(1, 4)
+    ax.set_xlabel("T = t sqrt(2 g / a)")
+    ax.set_ylabel("Z = front / a")
+    ax.legend()
+    ax.set_title("dam break: surge front")
+    figs = [_save(fig, ctx.figure("dam-break"))]
+    # a picture of the flow, for the README and the report
+    from ..viz.snapshot import draw_frame
+
+    k = int(np.argmin(np.abs(run.times - 0.5)))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    draw_frame(ax, run.frame(k), "speed", 2, title=f"dam break at t = {run.times[k]:.2f} s (speed)")
+    figs.append(_save(fig, ctx.figure("dam-break-snapshot")))
+    ctx.runs["dam-break"] = (res.summary["dp"], err["rms_rel"])
+    return Outcome("dam-break", [
+        Metric("front vs Martin & Moyce, RMS for T <= 3", err["rms_rel"] * 100, 10.0, unit="%"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+        Metric("wall crossings", res.summary["n_wall_crossings"], 0),
+    ], figs, _n(res), wall, f"dp = {res.summary['dp']:g} m, t_end = {res.summary['t_end']:g} s",
+        "No time shift. DualSPHysics' own front is also ahead of the experiment (about 12 %).")
+
+
+# -- drop splash ----------------------------------------------------------------------------------
+def drop_splash(ctx: Context) -> Outcome:
+    kw = dict(dp=0.01, t_end=0.4, probe_every=0.01) if ctx.quick else {}
+    res, run, wall = ctx.simulate("drop-splash", **kw)
+    t, top = run.probes["t"], run.probes["top"]
+    impact = int(np.argmin(np.where(t <= 0.15, top, np.inf)))
+    rise = float(top[impact:].max() - top[impact])
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, top)
+    ax.axhline(0.3, color="k", ls=":", label="pool surface at rest")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("highest fluid point [m]")
+    ax.legend()
+    ax.set_title("drop splash: the crown (no reference data: conservation checks)")
+    return Outcome("drop-splash", [
+        Metric("mass error", res.summary["mass_error"], 0.0),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+        Metric("crown rise above the impact minimum", rise, 4 * res.summary["dp"], ">=", "m"),
+    ], [_save(fig, ctx.figure("drop-splash"))], _n(res), wall, f"dp = {res.summary['dp']:g} m")
+
+
+# -- channel flows ---------------------------------------------------------------------------------
+def _channel(ctx: Context, name: str, exact, params) -> Outcome:
+    kw = dict(dp=5e-5) if ctx.quick else {}
+    res, run, wall = ctx.simulate(name, **kw)
+    errors = []
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 4))
+    y = np.linspace(0, params["L"], 201)
+    shown = (0.0225, 0.045, 0.1125, 0.225, 0.45, run.times[-1])
+    for k, t in enumerate(run.times):
+        f = run.frame(k)
+        fl = f["kind"] == 0
+        errors.append((t, profile_error(f["x"][fl, 1], f["v"][fl, 0], t, exact, **params)))
+        if any(abs(t - s) < 1e-3 for s in shown):
+            ax.plot(exact(y, t, **params) * 1e6, y * 1e3, "k-", lw=0.8)
+            ax.plot(f["v"][fl, 0] * 1e6, f["x"][fl, 1] * 1e3, ".", ms=2, label=f"t = {t:.4g} s")
+    ax.set_xlabel("u [um/s]")
+    ax.set_ylabel("y [mm]")
+    ax.legend(fontsize=7)
+    ax.set_title(f"{name}: start-up profiles (lines: series solution)")
+    start = max(e for t, e in errors if 0 < t < 0.5)
+    return Outcome(name, [
+        Metric("steady profile (t = 0.9 s), L-inf / peak speed", errors[-1][1] * 100, 1.0, unit="%"),
+        Metric("start-up profiles (t < 0.5 s), worst L-inf / peak speed", start * 100, 2.0, unit="%"),
+    ], [_save(fig, ctx.figure(name))], _n(res), wall, f"dp = L / {round(1e-3 / res.summary['dp'])}")
+
+
+def poiseuille_flow(ctx):
+    return _channel(ctx, "poiseuille", poiseuille, dict(F=1e-4, nu=1e-6, L=1e-3))
+
+
+def couette_flow(ctx):
+    return _channel(ctx, "couette", couette, dict(U=1.25e-5, nu=1e-6, L=1e-3))
+
+
+# -- Taylor-Green ---------------------------------------------------------------------------------
+def taylor_green(ctx: Context) -> Outcome:
+    kw = dict(dp=0.02) if ctx.quick else {}
+    res, run, wall = ctx.simulate("taylor-green", **kw)
+    t, u, e = run.probes["t"], run.probes["u_max"], run.probes["e_kin"]
+    b = -8 * math.pi**2 / 100
+    sel = (t > 0) & (t <= 1 + 1e-9)
+    rate_u = np.polyfit(t[sel], np.log(u[sel]), 1)[0]
+    rate_e = np.polyfit(t[sel], np.log(e[sel]), 1)[0] / 2
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.semilogy(t, u, label="lisse: largest speed")
+    ax.semilogy(t, np.exp(b * t), "k--", label="exp(-8 pi^2 t / Re)")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("u_max / U")
+    ax.legend()
+    ax.set_title("Taylor-Green vortex, Re = 100")
+    n = round(1 / res.summary["dp"])
+    limit = 3.0 if ctx.quick else 2.0
+    return Outcome("taylor-green", [
+        Metric("decay rate of the largest speed, error", abs(rate_u / b - 1) * 100, limit, unit="%"),
+        Metric("decay rate of the kinetic energy / 2, error", abs(rate_e / b - 1) * 100, limit, unit="%"),
+    ], [_save(fig, ctx.figure("taylor-green"))], _n(res), wall, f"{n} x {n} particles",
+        "Threshold 2 % at 100 x 100 (3 % at the quick 50 x 50).")
+
+
+# -- Sod shock tube -------------------------------------------------------------------------------
+def sod(ctx: Context) -> Outcome:
+    dps = (0.0028, 0.0014) if ctx.quick else (0.0028, 0.0014, 0.0007)
+    rows, wall, n_all = [], 0.0, 0
+    for dp in dps:
+        res, run, w = ctx.simulate("sod", tag=f"dp{dp:g}", dp=dp)
+        wall += w
+        s = res.system
+        ps = s.particles
+        s.scheme.update_pressure(ps)
+        fl = ps.kind == 0
+        err = shock_tube_errors(ps.x[fl, 0], ps.rho[fl], ps.v[fl, 0], s.scheme.p[fl], ps.e[fl], res.summary["t_end"])
+        rows.append(err)
+        if dp == 0.0014:
+            mid, n_all = (ps.x[fl, 0], ps.rho[fl], ps.v[fl, 0], s.scheme.p[fl].copy(), ps.e[fl]), _n(res)
+    plt = figure_module()
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6))
+    xe = np.linspace(-0.5, 0.5, 801)
+    exact = sample(xe, 0.2, SOD_LEFT, SOD_RIGHT)
+    for ax, sim, ex, label in zip(axes.flat, mid[1:], exact, ("density", "velocity", "pressure", "energy")):
+        ax.plot(xe, ex, "k-", lw=1, label="exact")
+        sel = np.abs(mid[0]) <= 0.5
+        ax.plot(mid[0][sel], sim[sel], ".", ms=2.5, label=f"lisse, N = {rows[1]['n']}")
+        ax.set_title(label)
+        ax.set_xlabel("x")
+    axes[0, 0].legend(fontsize=8)
+    ax = axes.flat[4]
+    ns = [r["n"] for r in rows]
+    for name in ("rho", "u", "p", "e"):
+        ax.loglog(ns, [r[name] for r in rows], "o-", label=name)
+    ax.set_xlabel("particles on [-0.5, 0.5]")
+    ax.set_ylabel("L1 error")
+    ax.legend(fontsize=8)
+    ax.set_title("convergence")
+    axes.flat[5].axis("off")
+    axes.flat[5].text(0, 0.5, "\n".join(f"N = {r['n']}: L1 rho {r['rho']:.4f}, u {r['u']:.4f},\n"
+                                       f"          p {r['p']:.4f}, e {r['e']:.4f}" for r in rows), fontsize=8,
+                      family="monospace")
+    fig.suptitle("Sod shock tube at t = 0.2")
+    falling = sum(all(rows[k + 1][f] < rows[k][f] for k in range(len(rows) - 1)) for f in ("rho", "u", "p", "e"))
+    return Outcome("sod", [
+        Metric(f"density L1 at N = {rows[1]['n']}", rows[1]["rho"], 0.015),
+        Metric("fields whose L1 falls at every refinement (of rho, u, p, e)", falling, 4, ">="),
+    ], [_save(fig, ctx.figure("sod"))], n_all, wall, "N = " + ", ".join(str(n) for n in ns) + " on [-0.5, 0.5]",
+        "L1 = integral of |error| over [-0.5, 0.5] (trapezoid over particles).")
+
+
+# -- heat conduction ------------------------------------------------------------------------------
+def heat_1d(ctx: Context) -> Outcome:
+    res, run, wall = ctx.simulate("heat-1d")
+    D = res.system.case.diffusivity
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    errs = {}
+    x = np.linspace(0.35, 0.65, 301)
+    for k, t in enumerate(run.times):
+        if t <= 0:
+            continue
+        f = run.frame(k)
+        fl = f["kind"] == 0
+        errs[round(t, 6)] = float(np.abs(f["T"][fl] - two_halves(f["x"][fl, 0], t, D)).max())
+        if round(t) in (1, 2, 4):
+            ax.plot(x, two_halves(x, t, D), "k-", lw=0.8)
+            ax.plot(f["x"][fl, 0], f["T"][fl], "o", ms=3, label=f"t = {t:g} s")
+    ax.set_xlim(0.35, 0.65)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("T")
+    ax.legend()
+    ax.set_title("heat conduction between two halves (lines: erf solution)")
+    return Outcome("heat-1d", [
+        Metric("L-inf error at t = 4 s / jump", errs[4.0] * 100, 1.0, unit="%"),
+    ], [_save(fig, ctx.figure("heat-1d"))], _n(res), wall, f"dp = {res.summary['dp']:g} m",
+        f"at t = 1 s (diffusion length 2 dp): {errs.get(1.0, float('nan')) * 100:.2f} %")
+
+
+# -- convergence studies -----------------------------------------------------------------------------
+def convergence(ctx: Context) -> Outcome:
+    """The hydrostatic floor pressure and the dam-break front against dp, three resolutions each."""
+    plt = figure_module()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    wall, metrics = 0.0, []
+    hyd_dps = (1 / 11, 1 / 15, 1 / 21) if ctx.quick else (1 / 11, 1 / 21, 1 / 41)
+    errs = []
+    for dp in hyd_dps:
+        res, run, w = ctx.simulate("hydrostatic", tag=f"n{round(1 / dp)}", dp=dp, t_end=4.0)
+        wall += w
+        t, p = run.probes["t"], run.probes["bottom"]
+        errs.append(abs(p[t >= 3.0].mean() / 9810.0 - 1) * 100)
+    axes[0].loglog(hyd_dps, errs, "o-")
+    axes[0].set_xlabel("dp [m]")
+    axes[0].set_ylabel("floor pressure error [%]")
+    axes[0].set_title("hydrostatic tank (t in [3, 4] s)")
+    metrics.append(Metric(f"hydrostatic: floor pressure error at dp = 1/{round(1 / hyd_dps[-1])}", errs[-1], 1.0,
+                          unit="%"))
+    db_dps = (0.07, 0.05, 0.035) if ctx.quick else (0.035, 0.025, 0.0175)
+    fronts = []
+    for dp in db_dps:
+        if ctx.runs.get("dam-break", (None,))[0] == dp:
+            fronts.append(ctx.runs["dam-break"][1] * 100)
+            continue
+        res, run, w = ctx.simulate("dam-break", tag=f"dp{dp:g}", dp=dp, t_end=0.75)
+        wall += w
+        fronts.append(dam_break_front_error(run.probes["t"], run.probes["front"])["rms_rel"] * 100)
+    axes[1].loglog(db_dps, fronts, "o-")
+    axes[1].set_xlabel("dp [m]")
+    axes[1].set_ylabel("front RMS error vs Martin & Moyce [%]")
+    axes[1].set_title("dam break (T <= 3)")
+    metrics.append(Metric(f"dam break: front RMS error at dp = {db_dps[-1]:g} m", fronts[-1], 10.0, unit="%"))
+    notes = ("hydrostatic " + ", ".join(f"1/{round(1 / d)}: {e:.2f} %" for d, e in zip(hyd_dps, errs)) + "; dam break "
+             + ", ".join(f"{d:g}: {e:.1f} %" for d, e in zip(db_dps, fronts)))
+    return Outcome("convergence", metrics, [_save(fig, ctx.figure("convergence"))], 0, wall,
+                   "3 resolutions each", notes)
+
+
+CASES = {
+    "hydrostatic": hydrostatic, "dam-break": dam_break, "drop-splash": drop_splash, "poiseuille": poiseuille_flow,
+    "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "convergence": convergence,
+}

@@ -1,0 +1,42 @@
+"""`lisse validate --quick` (the CI run of the validation report): every case, every metric
+passing at the quick resolutions, a report listing every case, figures with content."""
+import subprocess
+import sys
+
+import pytest
+
+from lisse.validate.cases import CASES
+from lisse.validate.runner import validate
+
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validation")
+    return out, validate(quick=True, out=out)
+
+
+def test_every_metric_passes_at_the_quick_resolutions(report):
+    _, outcomes = report
+    failed = [(o.case, m.name, m.value) for o in outcomes for m in o.metrics if not m.passed]
+    assert not failed, failed
+
+
+def test_report_lists_every_case_with_its_figures(report, assert_picture):
+    out, outcomes = report
+    md = (out / "report.md").read_text()
+    page = (out / "report.html").read_text()
+    assert {o.case for o in outcomes} == set(CASES)
+    for o in outcomes:
+        assert f"## {o.case}" in md and f"<h2>{o.case}</h2>" in page
+        assert o.figures
+        for f in o.figures:
+            assert f"figures/{f.name}" in md and f"figures/{f.name}" in page
+            assert_picture(f)
+    assert "Machine:" in md and "numba" in md
+
+
+def test_unknown_case_is_one_line_and_exit_2(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "lisse", "validate", "nosuch", "--out", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "nosuch" in r.stderr and "Traceback" not in r.stderr

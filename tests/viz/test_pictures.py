@@ -1,0 +1,58 @@
+"""Pictures of a run: PNG snapshots, probe plots and GIF animations hold real content."""
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import lisse
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("pic") / "dam-break"
+    lisse.Simulation(lisse.builtin_case("dam-break", dp=0.1, t_end=0.3, frames=5)).run(out)
+    return out
+
+
+def lisse_cli(*args):
+    return subprocess.run([sys.executable, "-m", "lisse", *args], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("field", ["pressure", "speed", "density"])
+def test_plot_writes_a_png_snapshot(run_dir, field, assert_picture):
+    r = lisse_cli("plot", str(run_dir), "--field", field, "--time", "0.2")
+    assert r.returncode == 0, r.stderr
+    assert_picture(r.stdout.strip())
+
+
+def test_probes_and_animation(run_dir, assert_picture):
+    r = lisse_cli("probes", str(run_dir))
+    assert r.returncode == 0, r.stderr
+    assert_picture(r.stdout.strip(), min_colours=5)
+    r = lisse_cli("animate", str(run_dir), "--out", str(run_dir / "speed.gif"))
+    assert r.returncode == 0, r.stderr
+    with Image.open(run_dir / "speed.gif") as im:
+        assert im.n_frames == 6  # the initial frame + 5
+        im.seek(0)
+        first = np.asarray(im.convert("RGB")).copy()
+        im.seek(im.n_frames - 1)
+        last = np.asarray(im.convert("RGB"))
+    assert np.abs(first.astype(int) - last).mean() > 1.0  # the flow moved
+    assert_picture(run_dir / "speed.gif")
+
+
+def test_1d_run_is_plotted_as_a_curve(tmp_path, assert_picture):
+    out = tmp_path / "sod"
+    lisse.Simulation(lisse.builtin_case("sod", dp=0.0056, t_end=0.05)).run(out)
+    r = lisse_cli("plot", str(out), "--field", "density")
+    assert r.returncode == 0, r.stderr
+    assert_picture(r.stdout.strip(), min_colours=5)
+
+
+def test_bad_field_and_folder_give_one_line(run_dir, tmp_path):
+    r = lisse_cli("plot", str(run_dir), "--field", "temperature")
+    assert r.returncode == 2 and "temperature" in r.stderr and "Traceback" not in r.stderr
+    r = lisse_cli("plot", str(tmp_path / "nothing"))
+    assert r.returncode == 2 and "not a lisse run folder" in r.stderr and "Traceback" not in r.stderr
