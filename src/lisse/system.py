@@ -115,6 +115,7 @@ class System:
         self._radius0 = self.scheme.radius
         self.bulk_neighbours = self._bulk_neighbours()
         self.n_escaped = 0
+        self.t_now = 0.0
         self.escaped_ids: list[int] = []
         self.crossed_ids: set[int] = set()
         self.total_mass0 = float(self.particles.mass.sum())
@@ -175,10 +176,15 @@ class System:
         self.wall_speed = 0.0
         fluid_x = np.concatenate(xs)
         mirrors = [np.zeros((len(fluid_x), 3))]
+        movers = [np.full(len(fluid_x), -1, dtype=np.int16)]
+        self.motions = []  # prescribed wall motions; particle field "motion" indexes them
         for wall in case.walls:
             w = wall.body
             pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
             mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
+            movers.append(np.full(len(pts), len(self.motions) if wall.motion is not None else -1, dtype=np.int16))
+            if wall.motion is not None:
+                self.motions.append(wall.motion)
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
@@ -205,6 +211,10 @@ class System:
         if self.conduction is not None:
             ps.add_field("T", np.concatenate(temps))
             ps.add_field("conducts", np.concatenate(conducts))
+        if self.motions:  # moving walls: each particle's motion and its position at t = 0
+            ps.add_field("motion", np.concatenate(movers))
+            ps.add_field("body_x", ps.x.copy())
+            ps.add_field("body_mirror", ps.mirror.copy())
         scheme.init_fields(ps, np.concatenate(states))
         return ps
 
@@ -221,7 +231,15 @@ class System:
             x = self.particles.x[:, :dim]
             pad = 2 * self.scheme.radius
             lo, hi = x.min(axis=0) - pad, x.max(axis=0) + pad
-        return np.asarray(lo, float), np.asarray(hi, float)
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        # moving walls: room for the whole path (a rotation: the circle through the farthest corner)
+        for m in self.motions:
+            reach = m.reach()
+            if not np.isfinite(reach):
+                c = np.asarray(m.centre, float)
+                reach = float(np.max(np.linalg.norm(np.stack([lo, hi]) - c, axis=1))) + np.linalg.norm(hi - lo)
+            lo, hi = lo - reach, hi + reach
+        return lo, hi
 
     def _bulk_neighbours(self) -> int:
         """Fluid neighbours of a particle in the bulk of a regular lattice (self excluded)."""
@@ -323,7 +341,28 @@ class System:
         return self.scheme.density_bounds(self.case.rho0)
 
     def constrain(self, t: float) -> None:
-        self.boundary.constrain(self.particles, self.case.rho0, t)
+        """The wall model, and prescribed wall motion: moving wall particles are put where their
+        motion has them at time t, with its velocity."""
+        ps = self.particles
+        self.boundary.constrain(ps, self.case.rho0, t)
+        self.t_now = t
+        for k, m in enumerate(self.motions):
+            sel = ps.motion == k
+            X = ps.body_x[sel]
+            ps.x[sel] = m.position(X, t)
+            ps.v[sel] = m.velocity(X, t)
+            if hasattr(m, "rotate_vectors"):
+                ps.mirror[sel] = m.rotate_vectors(ps.body_mirror[sel], t)
+
+    def to_wall_frame(self, k: int, x: np.ndarray) -> np.ndarray:
+        """Positions x in the frame of wall body k (its t = 0 position), now."""
+        m = self.case.walls[k].motion
+        return x if m is None else m.to_body(x, self.t_now)
+
+    def from_wall_frame(self, k: int, X: np.ndarray) -> np.ndarray:
+        """Points X fixed to wall body k (given at its t = 0 position), where they are now."""
+        m = self.case.walls[k].motion
+        return X if m is None else m.position(X, self.t_now)
 
     def time_step_limits(self):
         return self.scheme.time_step_limits()
@@ -347,8 +386,9 @@ class System:
     def note_wall_crossings(self) -> None:
         ps = self.particles
         fluid = ps.kind == FLUID
-        for w in (wall.body for wall in self.case.walls):
-            hit = fluid & (w.penetrated(ps.x, self.dp) if isinstance(w, Tank) else w.contains(ps.x))
+        for k, w in enumerate(wall.body for wall in self.case.walls):
+            x = self.to_wall_frame(k, ps.x)
+            hit = fluid & (w.penetrated(x, self.dp) if isinstance(w, Tank) else w.contains(x))
             if hit.any():
                 self.crossed_ids.update(int(i) for i in ps.id[hit])
 

@@ -51,12 +51,14 @@ class Wall:
 
     velocity [m/s]: the wall moves at this constant velocity (a plate sliding along itself, as
     the top of a Couette flow; the no-slip condition uses it). temperature: the wall is held at
-    this temperature (heat conduction), or insulated when unset.
+    this temperature (heat conduction), or insulated when unset. motion: a prescribed path
+    (boundaries/motion.py: sinusoid, table of positions, rotation), e.g. a sloshing tank.
     """
 
     body: Any
     velocity: tuple = ()
     temperature: float | None = None
+    motion: Any = None  # a prescribed motion (boundaries/motion.py): Sinusoid, Table or Rotation
 
     @property
     def dim(self) -> int:
@@ -191,6 +193,10 @@ class Case:
                 bad(f"walls[{k}]", w.body, f"a {self.dim}D Tank or solid shape")
             if w.velocity and len(w.velocity) != self.dim:
                 bad(f"walls[{k}].velocity", w.velocity, f"{self.dim} components")
+            if w.motion is not None and w.velocity:
+                bad(f"walls[{k}].velocity", w.velocity, "no velocity with a motion (the motion gives it)")
+            if w.motion is not None and type(w.motion).__name__ == "Rotation" and self.dim != 2:
+                bad(f"walls[{k}].motion", "rotation", "a rotation in a 2D case")
         for k, b in enumerate(self.fluids):
             if b.flow is not None:
                 from .flows import FLOWS
@@ -205,6 +211,11 @@ class Case:
             for k, b in enumerate(self.fluids):
                 if b.pressure is None:
                     bad(f"fluids[{k}].pressure", None, "an initial pressure for each block of the gas scheme")
+        for p in self.probes:
+            k = getattr(p, "follow", None)
+            if k is not None and not (0 <= k < len(self.walls)):
+                bad(f"probe {p.name!r} follow", k, f"a wall index, 0 to {len(self.walls) - 1}" if self.walls
+                    else "no follow: the case has no walls")
         if self.c0 is None and self.g_norm == 0 and self.scheme != "gas":
             bad("c0", None, "a speed of sound when there is no gravity")
 

@@ -52,6 +52,15 @@ def reference_markdown() -> str:
             f"| `cylinder` | `p0`, `p1` [m], `radius` [m] | {_first_paragraph(Cylinder)} |",
             f"| `stl` | `file` (relative to the case file) | {_first_paragraph(StlSolid)} |",
             f"| `tank` (walls only) | `lo`, `hi` [m], `layers` (optional) | {_first_paragraph(inspect.getmodule(Tank))} |",
+            "", "## Wall motion", "",
+            "A `[[wall]]` table may hold `motion = { kind = ..., ... }` (boundaries/motion.py):", "",
+            "| kind | fields | meaning |", "|---|---|---|",
+            "| `sinusoid` | `amplitude` [m] (dim components), `period` [s], `phase` [deg] (default 0) | "
+            "translation x = X + A (sin(w t + phase) - sin(phase)), w = 2 pi / period |",
+            "| `table` | `times` [s], `positions` [m] (one row per time) | translation by the displacement "
+            "interpolated linearly between rows, from the first row's; held after the last |",
+            "| `rotation` | `centre` [m] (2D), `amplitude` [deg], `period` [s], `phase` [deg] | rotation by "
+            "theta = amplitude (sin(w t + phase) - sin(phase)) about centre |",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():
         out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]

@@ -38,7 +38,7 @@ from dataclasses import MISSING, fields
 from pathlib import Path
 
 from ..geometry import Box, Circle, Cylinder, Difference, Polygon, StlSolid, Tank
-from ..probes import ColumnHeight, KineticEnergy, MaxHeight, MaxSpeed, SurgeFront, WallPressure
+from ..probes import ColumnHeight, KineticEnergy, MaxHeight, MaxSpeed, SurfaceElevation, SurgeFront, WallPressure
 from .model import Case, CaseError, FluidBlock, Wall
 
 if sys.version_info >= (3, 11):
@@ -47,7 +47,8 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight,
-               "max_height": MaxHeight, "max_speed": MaxSpeed, "kinetic_energy": KineticEnergy}
+               "max_height": MaxHeight, "max_speed": MaxSpeed, "kinetic_energy": KineticEnergy,
+               "elevation": SurfaceElevation}
 _SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
                  "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
                  "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
@@ -197,7 +198,9 @@ def _probe(where: str, t: dict, dim: int):
             continue
         v = t[name]
         if name in ("at", "normal"):
-            args[name] = _vector(f"{where}.{name}", v, dim)
+            args[name] = _vector(f"{where}.{name}", v, dim - 1 if cls is SurfaceElevation else dim)
+        elif name == "follow":
+            args[name] = _typed(f"{where}.follow", v, int)
         elif name == "name":
             args[name] = _typed(f"{where}.name", v, str)
         elif name == "axis":
@@ -207,6 +210,53 @@ def _probe(where: str, t: dict, dim: int):
         else:
             args[name] = _typed(f"{where}.{name}", v, float)
     return cls(**args)
+
+
+_MOTION_KEYS = {"sinusoid": {"amplitude": "vector", "period": float, "phase": float},
+                "table": {"times": "list", "positions": "rows"},
+                "rotation": {"centre": "vector", "amplitude": float, "period": float, "phase": float}}
+
+
+def _motion(where: str, t, dim: int):
+    from ..boundaries.motion import MOTIONS
+
+    kind = t.get("kind") if isinstance(t, dict) else None
+    if kind not in MOTIONS:
+        raise CaseError(f"{where}.kind: got {kind!r}; allowed: {', '.join(MOTIONS)}")
+    spec = _MOTION_KEYS[kind]
+    _table(where, t, set(spec) | {"kind"})
+    args = {}
+    for name, typ in spec.items():
+        if name not in t:
+            if name == "phase":
+                continue
+            raise CaseError(f"{where}.{name}: missing; a {kind} motion needs {', '.join(k for k in spec if k != 'phase')}")
+        v = t[name]
+        if typ == "vector":
+            args[name] = _vector(f"{where}.{name}", v, dim if kind == "sinusoid" else 2)
+        elif typ == "list":
+            if not isinstance(v, list):
+                raise CaseError(f"{where}.{name}: got {v!r}; allowed: a list of numbers")
+            args[name] = tuple(_typed(f"{where}.{name}[{k}]", x, float) for k, x in enumerate(v))
+        elif typ == "rows":
+            if not isinstance(v, list):
+                raise CaseError(f"{where}.{name}: got {v!r}; allowed: a list of [x, y(, z)] rows")
+            args[name] = tuple(_vector(f"{where}.{name}[{k}]", x, dim) for k, x in enumerate(v))
+        else:
+            args[name] = _typed(f"{where}.{name}", v, float)
+    try:
+        return MOTIONS[kind](**args)
+    except ValueError as e:
+        raise CaseError(f"{where}: {e}") from None
+
+
+def _motion_toml(m) -> str:
+    from ..boundaries.motion import MOTIONS
+
+    kind = next(k for k, c in MOTIONS.items() if isinstance(m, c))
+    parts = [f'kind = "{kind}"'] + [f"{k} = {_fmt(list(v) if isinstance(v, tuple) else v)}"
+                                    for k, v in vars(m).items()]
+    return "motion = { " + ", ".join(parts) + " }"
 
 
 def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -> Case:
@@ -253,8 +303,10 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     walls = []
     for k, t in enumerate(_list_of_tables(data, "wall")):
         where = f"wall[{k}]"
-        _table(where, t, {"tank", "velocity", "temperature"} | set(SHAPE_KEYS))
+        _table(where, t, {"tank", "velocity", "temperature", "motion"} | set(SHAPE_KEYS))
         extra = {}
+        if "motion" in t:
+            extra["motion"] = _motion(f"{where}.motion", t["motion"], dim)
         if "velocity" in t:
             extra["velocity"] = _vector(f"{where}.velocity", t["velocity"], dim)
         if "temperature" in t:
@@ -354,6 +406,8 @@ def case_to_toml(case: Case) -> str:
             lines.append(f"velocity = {_fmt(wall.velocity)}")
         if wall.temperature is not None:
             lines.append(f"temperature = {_fmt(wall.temperature)}")
+        if wall.motion is not None:
+            lines.append(_motion_toml(wall.motion))
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
         lines += ["", "[[probe]]", f'kind = "{kind}"']

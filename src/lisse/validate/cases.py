@@ -29,12 +29,14 @@ from .shock_tube import SOD_LEFT, SOD_RIGHT, shock_tube_errors
 class Metric:
     name: str
     value: float
-    threshold: float
+    threshold: float | None  # None: reported, not judged (no target set yet)
     op: str = "<="  # value op threshold passes
     unit: str = ""
 
     @property
     def passed(self) -> bool:
+        if self.threshold is None:
+            return True
         if not math.isfinite(self.value):
             return False
         return self.value <= self.threshold if self.op == "<=" else self.value >= self.threshold
@@ -305,6 +307,42 @@ def heat_1d(ctx: Context) -> Outcome:
         f"at t = 1 s (diffusion length 2 dp): {errs.get(1.0, float('nan')) * 100:.2f} %")
 
 
+# -- sloshing ------------------------------------------------------------------------------------
+def sloshing(ctx: Context) -> Outcome:
+    kw = dict(dp=0.04, t_end=5.0) if ctx.quick else dict(dp=0.02)
+    res, run, wall = ctx.simulate("sloshing", frames=10, **kw)
+    ref = load_reference("sloshing_Faltinsen2000_h0.6_T1.3_wave_elevation.csv")
+    t, eta = run.probes["t"], run.probes["eta"]
+    inside = ref["t_s"] <= t[-1]
+    tr, er = ref["t_s"][inside], ref["eta_m"][inside]
+    sim = np.interp(tr, t, eta)
+    rms = float(np.sqrt(np.mean((sim - er) ** 2)))
+    # phase: each measured crest above 5 cm against the simulated crest nearest in time
+    crests = [k for k in range(1, len(er) - 1) if er[k] >= er[k - 1] and er[k] >= er[k + 1] and er[k] > 0.05]
+    shifts = []
+    for k in crests:
+        win = (t > tr[k] - 0.3) & (t < tr[k] + 0.3)
+        if win.any():
+            shifts.append(float(t[win][np.argmax(eta[win])] - tr[k]))
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    ax.plot(t, eta, lw=1, label=f"lisse, dp = {res.summary['dp']:g} m")
+    ax.plot(tr, er, "k.", ms=4, label="Faltinsen et al. (2000), measured")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("elevation [m]")
+    ax.legend(fontsize=8)
+    ax.set_title("sloshing tank: free surface 0.05 m from the left wall")
+    mean_shift = float(np.mean(shifts)) if shifts else float("nan")
+    return Outcome("sloshing", [
+        Metric("elevation RMS error over the record", rms, None, unit="m"),
+        Metric("elevation RMS error / RMS of the measured signal", rms / float(np.sqrt(np.mean(er**2))) * 100, None,
+               unit="%"),
+        Metric(f"crest timing, mean shift over {len(shifts)} crests", mean_shift, None, unit="s"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("sloshing"))], _n(res), wall, f"dp = {res.summary['dp']:g} m, t_end = "
+        f"{res.summary['t_end']:g} s", "Reported, not judged: the wall treatments' issue sets the target.")
+
+
 # -- convergence studies -----------------------------------------------------------------------------
 def convergence(ctx: Context) -> Outcome:
     """The hydrostatic floor pressure and the dam-break front against dp, three resolutions each."""
@@ -346,5 +384,6 @@ def convergence(ctx: Context) -> Outcome:
 
 CASES = {
     "hydrostatic": hydrostatic, "dam-break": dam_break, "drop-splash": drop_splash, "poiseuille": poiseuille_flow,
-    "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "convergence": convergence,
+    "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
+    "convergence": convergence,
 }

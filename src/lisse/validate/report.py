@@ -28,8 +28,10 @@ def _fmt(v) -> str:
 def rows(outcomes):
     for o in outcomes:
         for m in o.metrics:
-            yield (o.case, m.name, f"{_fmt(m.value)} {m.unit}".strip(), f"{m.op} {_fmt(m.threshold)} {m.unit}".strip(),
-                   "pass" if m.passed else "FAIL", str(o.particles) if o.particles else "-", f"{o.wall_s:.0f} s",
+            judged = m.threshold is not None
+            yield (o.case, m.name, f"{_fmt(m.value)} {m.unit}".strip(),
+                   f"{m.op} {_fmt(m.threshold)} {m.unit}".strip() if judged else "-",
+                   ("pass" if m.passed else "FAIL") if judged else "reported", str(o.particles) if o.particles else "-", f"{o.wall_s:.0f} s",
                    o.resolution)
 
 

@@ -31,8 +31,9 @@ def validate(names=(), quick: bool = False, out="validation", threads=None, log=
         o = CASES[n](ctx)
         outcomes.append(o)
         for m in o.metrics:
-            print(f"  {'pass' if m.passed else 'FAIL'}  {m.name}: {m.value:.4g} {m.unit} ({m.op} {m.threshold:g})",
-                  file=log, flush=True)
+            verdict = "    " if m.threshold is None else ("pass" if m.passed else "FAIL")
+            limit = "" if m.threshold is None else f" ({m.op} {m.threshold:g})"
+            print(f"  {verdict}  {m.name}: {m.value:.4g} {m.unit}{limit}", file=log, flush=True)
         write_report(out, outcomes, quick)  # after every case: a stopped validation keeps what it measured
     print(f"lisse validate: report in {out / 'report.md'} and {out / 'report.html'}", file=log)
     return outcomes
