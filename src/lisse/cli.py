@@ -103,7 +103,9 @@ def _run(args) -> int:
     if not args.quiet:
         s = sim.system
         print(f"lisse {__version__}: {case.name}: {s.n_fluid0} fluid + {s.n_wall} wall particles, dp = {case.dp:g} m, "
-              f"t_end = {case.t_end:g} s, c0 = {case.sound_speed:.4g} m/s, {sim.threads} threads -> {out}",
+              f"t_end = {case.t_end:g} s, "
+              + (f"c0 = {case.sound_speed:.4g} m/s" if case.scheme != "gas" else f"ideal gas, gamma = {case.gamma:g}")
+              + f", {sim.threads} threads -> {out}",
               file=sys.stderr)
     progress = (not args.quiet) and sys.stderr.isatty()
     result = sim.run(out, progress=progress, resume=args.resume)

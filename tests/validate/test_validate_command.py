@@ -40,3 +40,12 @@ def test_unknown_case_is_one_line_and_exit_2(tmp_path):
     r = subprocess.run([sys.executable, "-m", "lisse", "validate", "nosuch", "--out", str(tmp_path)],
                        capture_output=True, text=True)
     assert r.returncode == 2 and "nosuch" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_validating_one_case_again_keeps_the_others(report):
+    out, outcomes = report
+    again = validate(["heat-1d"], quick=True, out=out)
+    assert [o.case for o in again] == ["heat-1d"]
+    md = (out / "report.md").read_text()
+    for case in CASES:
+        assert f"## {case}" in md, case

@@ -7,7 +7,6 @@ decouples the two leapfrog chains.
 """
 from __future__ import annotations
 
-import numpy as np
 from numba import njit, prange
 
 

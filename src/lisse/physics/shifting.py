@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_dfq, shape_f

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
 
 from .base import Probe
 from .interpolation import fluid_neighbour_counts

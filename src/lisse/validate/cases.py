@@ -17,11 +17,11 @@ import numpy as np
 from ..cases import builtin_case
 from ..io import load_run
 from ..simulation import Simulation
-from ..viz.snapshot import figure_module
+from ..viz.snapshot import figure_module, save_png
 from .channel_flow import couette, poiseuille, profile_error
 from .heat import two_halves
 from .reference import MARTIN_MOYCE_TABLE2, dam_break_front_error, load_reference
-from .riemann import State, sample
+from .riemann import sample
 from .shock_tube import SOD_LEFT, SOD_RIGHT, shock_tube_errors
 
 
@@ -78,11 +78,7 @@ class Context:
 
 
 def _save(fig, path: Path) -> Path:
-    plt = figure_module()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_png(fig, path, dpi=110)
 
 
 def _n(result) -> int:

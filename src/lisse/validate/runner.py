@@ -1,13 +1,48 @@
 """`lisse validate [NAME ...] [--quick] [--out DIR]`: run the validation cases, write the report,
-exit 0 only if every metric passed (1 otherwise; 2 for an unknown case name)."""
+exit 0 only if every metric passed (1 otherwise; 2 for an unknown case name).
+
+The outcomes are kept in DIR/outcomes.json: validating some cases again into the same folder (at
+the same resolution mode) replaces theirs and keeps the others', so the report always lists
+every case measured there."""
 from __future__ import annotations
 
+import json
 import sys
+from dataclasses import asdict
 from pathlib import Path
 
 from ..case import CaseError
-from .cases import CASES, Context
+from ..io.atomic import write_text
+from .cases import CASES, Context, Metric, Outcome
 from .report import write_report
+
+
+def _load(out: Path, quick: bool) -> dict:
+    f = out / "outcomes.json"
+    if not f.is_file():
+        return {}
+    try:
+        data = json.loads(f.read_text())
+    except (OSError, ValueError):
+        return {}
+    if data.get("quick") != quick:
+        return {}  # another resolution mode: start afresh
+    kept = {}
+    for d in data.get("outcomes", []):
+        d["metrics"] = [Metric(**m) for m in d["metrics"]]
+        d["figures"] = [out / "figures" / name for name in d["figures"]]
+        if d["case"] in CASES and all(f.is_file() for f in d["figures"]):
+            kept[d["case"]] = Outcome(**d)
+    return kept
+
+
+def _save(out: Path, quick: bool, outcomes) -> None:
+    rows = []
+    for o in outcomes:
+        d = asdict(o)
+        d["figures"] = [f.name for f in o.figures]
+        rows.append(d)
+    write_text(out / "outcomes.json", json.dumps({"quick": quick, "outcomes": rows}, indent=1) + "\n")
 
 
 def validate(names=(), quick: bool = False, out="validation", threads=None, log=sys.stderr):
@@ -25,16 +60,20 @@ def validate(names=(), quick: bool = False, out="validation", threads=None, log=
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out, quick, threads)
+    known = _load(out, quick)
     outcomes = []
     for n in names:
         print(f"lisse validate: {n} ...", file=log, flush=True)
         o = CASES[n](ctx)
         outcomes.append(o)
+        known[n] = o
         for m in o.metrics:
             verdict = "    " if m.threshold is None else ("pass" if m.passed else "FAIL")
             limit = "" if m.threshold is None else f" ({m.op} {m.threshold:g})"
             print(f"  {verdict}  {m.name}: {m.value:.4g} {m.unit}{limit}", file=log, flush=True)
-        write_report(out, outcomes, quick)  # after every case: a stopped validation keeps what it measured
+        every = [known[c] for c in CASES if c in known]
+        write_report(out, every, quick)  # after every case: a stopped validation keeps what it measured
+        _save(out, quick, every)
     print(f"lisse validate: report in {out / 'report.md'} and {out / 'report.html'}", file=log)
     return outcomes
 

@@ -3,8 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..io.atomic import replacing
-from .snapshot import figure_module
+from .snapshot import figure_module, save_png
 
 
 def plot_probes(run, out, dpi: int = 120) -> Path:
@@ -19,9 +18,4 @@ def plot_probes(run, out, dpi: int = 120) -> Path:
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
     axes[0, 0].set_title(f"{run.summary.get('case', '')}: probes")
-    fig.tight_layout()
-    out = Path(out)
-    with replacing(out) as tmp:
-        fig.savefig(tmp, dpi=dpi, format="png")
-    plt.close(fig)
-    return out
+    return save_png(fig, out, dpi)

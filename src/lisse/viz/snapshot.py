@@ -33,7 +33,16 @@ def field_values(frame: dict, field: str) -> np.ndarray:
     try:
         return FIELDS[field][1](frame)
     except KeyError:
-        raise ValueError(f"field: this run has no {field!r} (it has no such field in its frames)") from None
+        have = [k for k, (_, get) in FIELDS.items() if _has(frame, get)]
+        raise ValueError(f"field: got {field!r}, which this run's frames do not hold; allowed: {', '.join(have)}") from None
+
+
+def _has(frame, get) -> bool:
+    try:
+        get(frame)
+        return True
+    except KeyError:
+        return False
 
 
 def draw_frame(ax, frame: dict, field: str, dim: int, limits=None, colorbar=True, title=""):
@@ -72,6 +81,12 @@ def plot_frame(run, out, field: str = "pressure", time: float | None = None, dpi
     dim = int(run.summary.get("dim", 2))
     fig, ax = plt.subplots(figsize=(8, 5))
     draw_frame(ax, frame, field, dim, title=f"{run.summary.get('case', '')}: t = {frame['t']:.4g} s")
+    return save_png(fig, out, dpi)
+
+
+def save_png(fig, out, dpi: int = 120) -> Path:
+    """Lay out, write atomically as PNG, and close a figure."""
+    plt = figure_module()
     fig.tight_layout()
     out = Path(out)
     with replacing(out) as tmp:
