@@ -59,6 +59,7 @@ class System:
         self.dp = dp = case.dp
         kernel = get_kernel(case.kernel)
         laminar = LaminarViscosity(case.nu) if case.viscosity == "laminar" else None
+        self.ghost_walls = any((w.boundary or case.boundary) == "ghost" for w in case.walls)
         if case.scheme == "gas":
             from .schemes.gas import GasScheme
 
@@ -79,7 +80,7 @@ class System:
                 viscosity=ArtificialViscosity(case.alpha, case.beta),
                 diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
                 density=Summation() if case.density == "summation" else Continuity(),
-                laminar=laminar,
+                laminar=laminar, ghost_walls=self.ghost_walls,
             )
         self.conduction = HeatConduction(case.diffusivity) if case.diffusivity > 0 else None
         self.shifting = ParticleShifting(case.shifting) if case.shifting > 0 else None
@@ -177,12 +178,14 @@ class System:
         fluid_x = np.concatenate(xs)
         mirrors = [np.zeros((len(fluid_x), 3))]
         movers = [np.full(len(fluid_x), -1, dtype=np.int16)]
+        ghosts = [np.zeros(len(fluid_x), dtype=np.int8)]
         self.motions = []  # prescribed wall motions; particle field "motion" indexes them
         for wall in case.walls:
             w = wall.body
             pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
             mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
             movers.append(np.full(len(pts), len(self.motions) if wall.motion is not None else -1, dtype=np.int16))
+            ghosts.append(np.full(len(pts), (wall.boundary or case.boundary) == "ghost", dtype=np.int8))
             if wall.motion is not None:
                 self.motions.append(wall.motion)
             rho = np.full(len(pts), case.rho0)
@@ -211,6 +214,9 @@ class System:
         if self.conduction is not None:
             ps.add_field("T", np.concatenate(temps))
             ps.add_field("conducts", np.concatenate(conducts))
+        if self.ghost_walls:  # walls whose pressure comes from the fluid, and their acceleration
+            ps.add_field("ghost", np.concatenate(ghosts))
+            ps.add_field("wall_acc", np.zeros((ps.n, 3)))
         if self.motions:  # moving walls: each particle's motion and its position at t = 0
             ps.add_field("motion", np.concatenate(movers))
             ps.add_field("body_x", ps.x.copy())
@@ -351,6 +357,8 @@ class System:
             X = ps.body_x[sel]
             ps.x[sel] = m.position(X, t)
             ps.v[sel] = m.velocity(X, t)
+            if self.ghost_walls:
+                ps.wall_acc[sel] = m.acceleration(X, t)
             if hasattr(m, "rotate_vectors"):
                 ps.mirror[sel] = m.rotate_vectors(ps.body_mirror[sel], t)
 

@@ -1,7 +1,8 @@
 """Prescribed wall motion: a wall body's particles follow a given path, and carry its velocity.
 
 Each motion maps a body point X (its position at t = 0) to its position x(X, t) and velocity at
-time t, and starts from rest at its t = 0 position:
+time t, and starts from rest at its t = 0 position (`acceleration` gives the second derivative, used by
+ghost walls):
 
   Sinusoid(amplitude A [m], period T [s], phase phi [deg]):  translation
       x = X + A (sin(w t + phi) - sin phi),  v = A w cos(w t + phi),  w = 2 pi / T
@@ -46,6 +47,12 @@ class Sinusoid:
         w, ph = self._w()
         out = np.zeros_like(np.asarray(X, dtype=float))
         out[:, : len(self.amplitude)] = np.asarray(self.amplitude) * w * math.cos(w * t + ph)
+        return out
+
+    def acceleration(self, X, t):
+        w, ph = self._w()
+        out = np.zeros_like(np.asarray(X, dtype=float))
+        out[:, : len(self.amplitude)] = -np.asarray(self.amplitude) * w * w * math.sin(w * t + ph)
         return out
 
     def to_body(self, x, t):
@@ -93,6 +100,9 @@ class Table:
         out = np.zeros_like(np.asarray(X, dtype=float))
         out[:, : len(v)] = v
         return out
+
+    def acceleration(self, X, t):
+        return np.zeros_like(np.asarray(X, dtype=float))  # piecewise-linear path: 0 between rows
 
     def to_body(self, x, t):
         d, _ = self._disp(t)
@@ -142,6 +152,18 @@ class Rotation:
         out = np.zeros_like(x)
         out[:, 0] = -om * (x[:, 1] - c[1])
         out[:, 1] = om * (x[:, 0] - c[0])
+        return out
+
+    def acceleration(self, X, t):
+        th, om = self._angle(t)
+        w, ph = 2 * math.pi / self.period, math.radians(self.phase)
+        alpha = -math.radians(self.amplitude) * w * w * math.sin(w * t + ph)
+        x = self._rotate(X, th)
+        c = np.asarray(self.centre, float)
+        r0, r1 = x[:, 0] - c[0], x[:, 1] - c[1]
+        out = np.zeros_like(x)
+        out[:, 0] = -alpha * r1 - om * om * r0
+        out[:, 1] = alpha * r0 - om * om * r1
         return out
 
     def to_body(self, x, t):

@@ -15,7 +15,7 @@ from ..integrators import INTEGRATORS
 from ..kernels import KERNELS
 
 DENSITY_MODELS = ("continuity", "summation")
-BOUNDARY_MODELS = ("dynamic",)
+BOUNDARY_MODELS = ("dynamic", "ghost")
 VISCOSITY_MODELS = ("artificial", "laminar")
 SCHEMES = ("wcsph", "tvf", "gas")
 AXES = ("x", "y", "z")
@@ -53,12 +53,14 @@ class Wall:
     the top of a Couette flow; the no-slip condition uses it). temperature: the wall is held at
     this temperature (heat conduction), or insulated when unset. motion: a prescribed path
     (boundaries/motion.py: sinusoid, table of positions, rotation), e.g. a sloshing tank.
+    boundary: this wall's treatment (dynamic, ghost); unset: the case's `boundary`.
     """
 
     body: Any
     velocity: tuple = ()
     temperature: float | None = None
     motion: Any = None  # a prescribed motion (boundaries/motion.py): Sinusoid, Table or Rotation
+    boundary: str | None = None  # this wall's treatment; None: the case's `boundary`
 
     @property
     def dim(self) -> int:
@@ -89,7 +91,9 @@ class Case:
     density: str = opt("continuity", "", "density model: " + ", ".join(DENSITY_MODELS))
     alpha: float = opt(0.02, "-", "Monaghan artificial viscosity coefficient")
     delta: float = opt(0.1, "-", "delta-SPH density diffusion (Fourtakas hydrostatic correction); 0 switches it off")
-    boundary: str = opt("dynamic", "", "wall treatment: " + ", ".join(BOUNDARY_MODELS))
+    boundary: str = opt("dynamic", "", "wall treatment of every wall without its own `boundary`: dynamic "
+                        "(dynamic boundary particles) or ghost (pressure extrapolated from the fluid, Adami et al. "
+                        "2012); " + ", ".join(BOUNDARY_MODELS))
     scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait), tvf (the transport-"
                       "velocity formulation of Adami et al. 2013, for closed or periodic flows) or gas (ideal gas, "
                       "summation density, energy equation)")
@@ -193,6 +197,8 @@ class Case:
                 bad(f"walls[{k}]", w.body, f"a {self.dim}D Tank or solid shape")
             if w.velocity and len(w.velocity) != self.dim:
                 bad(f"walls[{k}].velocity", w.velocity, f"{self.dim} components")
+            if w.boundary is not None and w.boundary not in BOUNDARY_MODELS:
+                bad(f"walls[{k}].boundary", w.boundary, ", ".join(BOUNDARY_MODELS))
             if w.motion is not None and w.velocity:
                 bad(f"walls[{k}].velocity", w.velocity, "no velocity with a motion (the motion gives it)")
             if w.motion is not None and type(w.motion).__name__ == "Rotation" and self.dim != 2:
@@ -211,6 +217,8 @@ class Case:
             for k, b in enumerate(self.fluids):
                 if b.pressure is None:
                     bad(f"fluids[{k}].pressure", None, "an initial pressure for each block of the gas scheme")
+        if self.scheme != "wcsph" and any((w.boundary or self.boundary) == "ghost" for w in self.walls):
+            bad("boundary", "ghost", f"dynamic with scheme = {self.scheme!r} (ghost walls need the wcsph scheme)")
         for p in self.probes:
             k = getattr(p, "follow", None)
             if k is not None and not (0 <= k < len(self.walls)):

@@ -303,8 +303,10 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     walls = []
     for k, t in enumerate(_list_of_tables(data, "wall")):
         where = f"wall[{k}]"
-        _table(where, t, {"tank", "velocity", "temperature", "motion"} | set(SHAPE_KEYS))
+        _table(where, t, {"tank", "velocity", "temperature", "motion", "boundary"} | set(SHAPE_KEYS))
         extra = {}
+        if "boundary" in t:
+            extra["boundary"] = _typed(f"{where}.boundary", t["boundary"], str)
         if "motion" in t:
             extra["motion"] = _motion(f"{where}.motion", t["motion"], dim)
         if "velocity" in t:
@@ -408,6 +410,8 @@ def case_to_toml(case: Case) -> str:
             lines.append(f"temperature = {_fmt(wall.temperature)}")
         if wall.motion is not None:
             lines.append(_motion_toml(wall.motion))
+        if wall.boundary is not None:
+            lines.append(f"boundary = {_fmt(wall.boundary)}")
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
         lines += ["", "[[probe]]", f'kind = "{kind}"']

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
+from ..boundaries.ghost import ghost_wall_state
 from ..boundaries.no_slip import no_slip_velocity
 from ..kernels import Kernel
 from ..kernels.dispatch import shape_dfq
@@ -172,6 +173,7 @@ class WCSPH:
     diffusion: DeltaSPH | None = field(default_factory=DeltaSPH)
     density: Continuity | Summation = field(default_factory=Continuity)
     laminar: LaminarViscosity | None = None
+    ghost_walls: bool = False  # some walls take their pressure from the fluid (boundaries/ghost.py)
 
     scalars = ()  # integrated fields besides x, v, rho
     scalar_rates = {}
@@ -183,6 +185,8 @@ class WCSPH:
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
+        if self.ghost_walls:
+            self.reads = self.reads + ("ghost", "wall_acc")
 
     # -- what System asks when it makes particles -------------------------------------------
     @staticmethod
@@ -237,6 +241,12 @@ class WCSPH:
             if sync is not None:
                 sync(ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
+        if self.ghost_walls:
+            e = self.eos
+            ghost_wall_state(ps.x, ps.rho, self.p, ps.kind, ps.ghost, ps.wall_acc, cells, start, nx, ny, (0,) * dim,
+                             reach, self._ktag, inv_h, r2max, self.gravity, e.rho0, e.b, e.gamma, e.background)
+            if sync is not None:
+                sync(self.p, ps.rho)
         particle_terms(self.p, ps.rho, ps.mass, self.pr, self.vol)
         nu = self.laminar.nu if self.laminar is not None else 0.0
         vw = ps.v
@@ -254,6 +264,8 @@ class WCSPH:
                     self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
                     not isinstance(self.density, Summation), nu, vw,
                     self.acc, self.drho, self.mu_max)
+        if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
+            self.drho[ps.ghost.astype(np.bool_)] = 0.0
         return self.acc, self.drho
 
     def time_step_limits(self) -> tuple[float, float]:
