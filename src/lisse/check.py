@@ -114,7 +114,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
                               f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= "
                               f"{v_exp / MAX_MACH:.4g}")
         dt = case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)  # at rest
-    nu = max(case.nu if case.viscosity == "laminar" else 0.0, case.diffusivity)
+    nu = case.largest_diffusivity
     if nu > 0:
         dt = min(dt, 0.125 * h * h / nu)
 

@@ -82,7 +82,7 @@ class Simulation:
         self.case = case
         self.threads = set_threads(threads)
         self.system = System(case)
-        nu = max(case.nu if case.viscosity == "laminar" else 0.0, case.diffusivity)
+        nu = case.largest_diffusivity
         ts = AdaptiveTimeStep(cfl=case.cfl, h=case.h, nu=nu)
         self.integrator = INTEGRATORS[case.integrator](ts)
         self.integrator.setup(self.system)

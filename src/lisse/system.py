@@ -266,50 +266,47 @@ class System:
     def rates(self, t: float):
         """The rates (acc, drho) of every particle; the rates of the other integrated fields
         (`scalars`: temperature, internal energy) go into `scalar_rates`."""
-        ps = self.particles
         self._ensure_reach()
+        ps = self.particles
+        view, cl, sync, restrict = self._neighbour_set(
+            self.scheme.reads + (("T", "conducts") if self.conduction is not None else ()))
+        acc, drho = self.scheme.rates(view, cl, sync=sync)
+        if view is not ps:
+            for name in self.scheme.writes:  # fields the scheme recomputes (summation density, h)
+                self.periodic.restrict(view.fields[name], out=ps.fields[name])
+        self.scalar_rates = {k: restrict(a) for k, a in self.scheme.scalar_rates.items()}
+        if self.transport:
+            self.transport_acc = restrict(self.scheme.transport_acc)
+        if self.conduction is not None:
+            self.scalar_rates["T"] = restrict(self._conduction(view, cl))
+        return restrict(acc), restrict(drho)
+
+    def _neighbour_set(self, names):
+        """The particles sorted by cell, as the compiled loops are to see them, with their cell
+        list: (set, cell_list, sync, restrict). With periodic axes the set is the real particles
+        plus their images (fields `names`), sync gives images their real particle's values and
+        restrict keeps the real particles' rows; without, the set is the particles themselves."""
+        ps = self.particles
         if self.periodic is None:
             self.sort()
-            acc, drho = self.scheme.rates(ps, self.cell_list)
-            if self.transport:
-                self.transport_acc = self.scheme.transport_acc
-            self.scalar_rates = dict(self.scheme.scalar_rates)
-            if self.conduction is not None:
-                self.scalar_rates["T"] = self._conduction(ps, self.cell_list)
-            return acc, drho
+            return ps, self.cell_list, None, lambda a: a
         per = self.periodic
         per.wrap(ps.x)
         self.sort()
-        view = per.extend(ps, self.scheme.reads + (("T", "conducts") if self.conduction is not None else ()))
-        acc, drho = self.scheme.rates(view, per.cell_list, sync=per.sync)
-        for name in self.scheme.writes:  # fields the scheme recomputes (summation density, h)
-            per.restrict(view.fields[name], out=ps.fields[name])
-        self.scalar_rates = {k: per.restrict(a) for k, a in self.scheme.scalar_rates.items()}
-        if self.transport:
-            self.transport_acc = per.restrict(self.scheme.transport_acc)
-        if self.conduction is not None:
-            self.scalar_rates["T"] = per.restrict(self._conduction(view, per.cell_list))
-        return per.restrict(acc), per.restrict(drho)
+        return per.extend(ps, names), per.cell_list, per.sync, per.restrict
 
     def end_step(self, dt: float) -> None:
         """After a step: particle shifting, if the case asks for it (physics/shifting.py)."""
         if self.shifting is None:
             return
-        ps = self.particles
-        if self.periodic is None:
-            self.sort()
-            view, cl = ps, self.cell_list
-        else:
-            self.periodic.wrap(ps.x)
-            self.sort()
-            view, cl = self.periodic.extend(ps, ("v", "rho", "mass", "kind")), self.periodic.cell_list
+        view, cl, _, restrict = self._neighbour_set(("v", "rho", "mass", "kind"))
         cells, start, nx, ny, dim, reach = cl.args
         k, h = self.scheme.kernel, self.case.h
         dr = np.empty((view.n, 3))
         shifting_displacement(view.x, view.v, view.rho, view.mass, view.kind, cells, start, nx, ny, (0,) * dim,
                               reach, k.tag(dim), k.sigma_d(dim) / h**dim, k.sigma_d(dim) / h ** (dim + 2), 1.0 / h, h,
                               k.radius(h) ** 2, self.shifting.coefficient, dt, dr)
-        ps.x += dr if self.periodic is None else self.periodic.restrict(dr)
+        self.particles.x += restrict(dr)
 
     def _ensure_reach(self) -> None:
         """Grow the cell grid when the kernel support grew (adaptive h of the gas scheme), in steps

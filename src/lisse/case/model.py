@@ -242,6 +242,12 @@ class Case:
         return max(b.shape.hi[-1] - b.shape.lo[-1] for b in self.fluids)
 
     @property
+    def largest_diffusivity(self) -> float:
+        """The larger of the laminar viscosity and the thermal diffusivity [m^2/s]: it bounds the
+        time step by 0.125 h^2 / nu (0 when neither is on)."""
+        return max(self.nu if self.viscosity == "laminar" else 0.0, self.diffusivity)
+
+    @property
     def sound_speed(self) -> float:
         if self.c0 is not None:
             return float(self.c0)
