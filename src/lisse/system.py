@@ -20,6 +20,7 @@ from .case.flows import FLOWS
 from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
+from .neighbours.verlet_list import VerletList
 from .particles import FLUID, WALL, ParticleSet
 from .physics.density import Continuity, Summation
 from .physics.diffusion import DeltaSPH
@@ -111,16 +112,24 @@ class System:
 
                 raise CaseError(str(e)) from None
             self.periodic.wrap(self.particles.x)
-        grid = Grid.covering(lo, hi, self.scheme.radius, dim)
+        mirror_walls = [(k, w) for k, w in enumerate(case.walls) if (w.boundary or case.boundary) == "mirror"]
+        # A Verlet list for the WCSPH loop where the set the loops see is the particles themselves
+        # (periodic and mirror images are made anew at every evaluation); its cells reach the
+        # list's radius, so they stay valid between builds (neighbours/verlet_list.py).
+        self.pairs = None
+        if isinstance(self.scheme, WCSPH) and not case.periodic and not mirror_walls:
+            self.pairs = VerletList(self.scheme.radius)
+            self.particles.add_field("x_list", self.particles.x.copy())  # positions at the list's build
+        grid = Grid.covering(lo, hi, self.pairs.reach if self.pairs is not None else self.scheme.radius, dim)
         if grid.n_cells > MAX_CELLS:
             from .case import CaseError
 
             raise CaseError(f"dp: {dp!r} with a domain of {np.round(hi - lo, 6).tolist()} m needs {grid.n_cells:.3g} "
                             f"cells, more than {MAX_CELLS:.0e}; use a larger dp")
         self.cell_list = CellList(grid)
+        self.cell_list.pairs = self.pairs
         self.mirror = None
-        tanks = [MirrorTank(k, w.body, w.slip_model(case.viscosity) == "no-slip")
-                 for k, w in enumerate(case.walls) if (w.boundary or case.boundary) == "mirror"]
+        tanks = [MirrorTank(k, w.body, w.slip_model(case.viscosity) == "no-slip") for k, w in mirror_walls]
         if tanks:
             self.mirror = MirrorImages(tanks, self.scheme.radius, dim, grid)
         self._radius0 = self.scheme.radius
@@ -283,10 +292,18 @@ class System:
 
     # -- what the integrator calls ------------------------------------------------------------
     def sort(self) -> None:
-        """Sort the particles by cell (every field alike), so neighbours are close in memory."""
-        order = self.cell_list.build(self.particles.x)
+        """Sort the particles by cell (every field alike), so neighbours are close in memory.
+        With a Verlet list, only once the list no longer holds every pair within the support;
+        then the list is built again on the sorted particles."""
+        ps = self.particles
+        if self.pairs is not None and self.pairs.holds(ps.x, ps.x_list):
+            return
+        order = self.cell_list.build(ps.x)
         if order is not None:
-            self.particles.reorder(order)
+            ps.reorder(order)
+        if self.pairs is not None:
+            ps.x_list[:] = ps.x
+            self.pairs.build(ps.x, ps.kind, self.cell_list)
 
     def rates(self, t: float):
         """The rates (acc, drho) of every particle; the rates of the other integrated fields
@@ -350,14 +367,26 @@ class System:
         grown = r0 * 1.25**k
         lo, hi = self.domain
         self.cell_list = CellList(Grid.covering(lo, hi, grown, self.dim))
+        self.cell_list.pairs = self.pairs
         if self.periodic is not None:
             self.periodic = PeriodicImages(self.case.periodic, lo, hi, grown, self.dim)
 
     def restored(self) -> None:
-        """After a checkpoint replaced the particle fields: bring derived state up to date."""
+        """After a checkpoint replaced the particle fields: bring derived state up to date.
+        The cells and the Verlet list are built again from the positions of the list's last
+        build (saved with the particles, still in their sorted order), so a resumed run uses the
+        same pairs, and so the same sums, as an uninterrupted one."""
         if "h" in self.particles.fields and hasattr(self.scheme, "h_max"):
             self.scheme.h_max = float(self.particles.h.max())
         self._ensure_reach()
+        if self.pairs is not None:
+            ps = self.particles
+            if "x_list" not in ps.fields:  # a checkpoint from before the list: build it now
+                ps.add_field("x_list", ps.x.copy())
+            order = self.cell_list.build(ps.x_list)
+            if order is not None:
+                ps.reorder(order)
+            self.pairs.build(ps.x_list, ps.kind, self.cell_list)
 
     def _conduction(self, ps, cl) -> np.ndarray:
         cells, start, nx, ny, dim, reach = cl.args

@@ -123,6 +123,7 @@ class CellList:
         self._lower = grid.lower.astype(float)
         self.cells = np.zeros(0, dtype=np.int64)
         self._order = np.zeros(0, dtype=np.int64)
+        self.pairs = None  # a Verlet list on these cells, where the owner keeps one (verlet_list.py)
 
     def build(self, x: np.ndarray) -> np.ndarray | None:
         """Sort by cell; returns the permutation to apply, or None if the order is unchanged."""

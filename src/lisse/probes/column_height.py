@@ -30,7 +30,7 @@ class ColumnHeight(Probe):
         near = (ps.kind == 0) & (abs(x[:, self.axis] - self.wall) < self.band_dp * system.dp)
         if not near.any():
             return 0.0
-        counts = fluid_neighbour_counts(system)
+        counts = fluid_neighbour_counts(system, near)
         ok = near & (counts >= self.min_fraction * system.bulk_neighbours)
         if not ok.any():
             return 0.0

@@ -36,7 +36,7 @@ class SurfaceElevation(Probe):
         near = (ps.kind == 0) & (d2 < (self.band_dp * system.dp) ** 2)
         if not near.any():
             return float("nan")
-        counts = fluid_neighbour_counts(system)
+        counts = fluid_neighbour_counts(system, near)
         ok = near & (counts >= self.min_fraction * system.bulk_neighbours)
         if not ok.any():
             return float("nan")

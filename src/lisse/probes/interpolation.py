@@ -55,14 +55,15 @@ def shepard(system, points: np.ndarray, field: np.ndarray):
 
 
 @njit(cache=True, parallel=True)
-def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, reach, r2max, counts):
+def _fluid_neighbours(x, kind, idx, cells, start, nx, ny, dim, reach, r2max, counts):
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for k in prange(idx.shape[0]):
+        i = idx[k]
         if kind[i] != 0:
             counts[i] = 0
             continue
         c = cells[i]
-        k = 0
+        n = 0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
                 j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
@@ -74,14 +75,17 @@ def _fluid_neighbours(x, kind, cells, start, nx, ny, dim, reach, r2max, counts):
                         t = x[i, d] - x[j, d]
                         r2 += t * t
                     if r2 < r2max:
-                        k += 1
-        counts[i] = k
+                        n += 1
+        counts[i] = n
 
 
-def fluid_neighbour_counts(system) -> np.ndarray:
-    """Number of fluid neighbours within the kernel support of every (sorted) particle."""
+def fluid_neighbour_counts(system, select: np.ndarray | None = None) -> np.ndarray:
+    """Number of fluid neighbours within the kernel support of every (sorted) particle, or only
+    of the particles where the mask `select` is true (0 elsewhere): a probe that looks at a band
+    of particles need not count the whole set."""
     ps, cl = system.particles, system.cell_list
-    counts = np.empty(ps.n, dtype=np.int64)
+    counts = np.zeros(ps.n, dtype=np.int64)
+    idx = np.arange(ps.n) if select is None else np.flatnonzero(select)
     cells, start, nx, ny, dim, reach = cl.args
-    _fluid_neighbours(ps.x, ps.kind, cells, start, nx, ny, dim, reach, system.scheme.radius**2, counts)
+    _fluid_neighbours(ps.x, ps.kind, idx, cells, start, nx, ny, dim, reach, system.scheme.radius**2, counts)
     return counts

@@ -33,7 +33,7 @@ class SurgeFront(Probe):
         band = fluid & (x[:, up] - self.floor < self.band_dp * system.dp)
         if not band.any():
             return float("nan")
-        counts = fluid_neighbour_counts(system)
+        counts = fluid_neighbour_counts(system, band)
         ok = band & (counts >= self.min_fraction * system.bulk_neighbours)
         if not ok.any():
             return float("nan")

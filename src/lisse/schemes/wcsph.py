@@ -51,12 +51,86 @@ def particle_terms(p, rho, mass, pr, vol):
         vol[i] = mass[i] / rho[i]
 
 
+@njit(cache=True, inline="always", fastmath=_FASTMATH)
+def _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho, mass, vol, kind, pr, vw, rep,
+          dim, kcode, prm):
+    """The terms of neighbour j in particle i's rates: (acceleration x, y, z, continuity sum,
+    diffusion sum, |mu_ij| / h), all 0 for a pair beyond the support. prm: the loop constants
+    (see wcsph_rates)."""
+    fac_g, inv_h, h, r2max, eta2, eta2_lap, av, beta, dhc0, hyd, gx, gy, gz, nu, k_rep, inv_hr = prm
+    r0 = xi0 - x[j, 0]
+    r1 = 0.0
+    r2_ = 0.0
+    rr = r0 * r0
+    if dim >= 2:
+        r1 = xi1 - x[j, 1]
+        rr += r1 * r1
+    if dim >= 3:
+        r2_ = xi2 - x[j, 2]
+        rr += r2_ * r2_
+    if rr >= r2max or rr < 1e-24 * r2max:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    fij = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
+    vr = (vi0 - v[j, 0]) * r0
+    if dim >= 2:
+        vr += (vi1 - v[j, 1]) * r1
+    if dim >= 3:
+        vr += (vi2 - v[j, 2]) * r2_
+    mj = mass[j]
+    # Artificial viscosity on approaching pairs, written without a branch (a mispredicted
+    # branch per pair cost more than the arithmetic).
+    mu = min(vr, 0.0) / (rr + eta2)  # mu_ij / h, <= 0
+    visc = -av * mu + beta * h * h * mu * mu
+    fluid_j = kind[j] == 0
+    if fluid_i and not fluid_j and rep[j]:
+        # a repulsive wall particle (boundaries/repulsive.py): its force and the artificial
+        # viscosity with rho_j = rho_i; no pressure, no continuity term
+        s = -mj * visc / rhoi * fij
+        s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mj / (mass[i] + mj)
+        return s * r0, s * r1, s * r2_, 0.0, 0.0, -mu
+    dr = mj * vr * fij
+    if not fluid_i:
+        return 0.0, 0.0, 0.0, dr, 0.0, -mu
+    dd = 0.0
+    if fluid_j and dhc0 > 0.0:
+        drh = rho[j] - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
+        dd = -2.0 * drh * fij * vol[j]
+    s = -mj * (pri + pr[j] + visc * 2.0 / (rhoi + rho[j])) * fij
+    a0 = s * r0
+    a1 = s * r1
+    a2 = s * r2_
+    if nu > 0.0:  # laminar viscosity (Morris et al. 1997)
+        lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2_lap)
+        a0 += lv * (vi0 - vw[j, 0])
+        a1 += lv * (vi1 - vw[j, 1])
+        a2 += lv * (vi2 - vw[j, 2])
+    return a0, a1, a2, dr, dd, -mu
+
+
+@njit(cache=True, inline="always")
+def _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max):
+    """Write particle i's sums: gravity added to a fluid particle's acceleration, a wall
+    particle's acceleration 0 (it does not move by the rates)."""
+    if fluid_i:
+        acc[i, 0] = a0 + gx
+        acc[i, 1] = a1 + gy
+        acc[i, 2] = a2 + gz
+        drho[i] = (dr if continuity_fluid else 0.0) + dhc0 * dd
+    else:
+        acc[i, 0] = 0.0
+        acc[i, 1] = 0.0
+        acc[i, 2] = 0.0
+        drho[i] = dr
+    mu_max[i] = h * mumax
+
+
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
 def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
                 alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                 acc, drho, mu_max):
-    """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring).
+    """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring),
+    over the neighbours the cell list gives.
 
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
     (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
@@ -73,95 +147,70 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
     kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    eta2 = 0.01 * h * h
-    eta2_lap = 1e-6 * h * h  # the Laplacian's: 0.01 h^2 would lower it by ~2 % at h = 1.5 dp
     gx, gy, gz = g[0], g[1], g[2]
-    av = alpha * c0 * h
+    prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
+           k_rep, inv_hr)  # eta^2 of the viscosity, eta^2 of the Laplacian (see the module docstring)
     for i in prange(x.shape[0]):
+        fluid_i = kind[i] == 0
+        if not fluid_i and rep[i]:  # a repulsive wall particle has no rates
+            _store(i, False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+            continue
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
         rhoi = rho[i]
         pri = pr[i]
-        fluid_i = kind[i] == 0
-        if not fluid_i and rep[i]:  # a repulsive wall particle has no rates
-            acc[i, 0] = 0.0
-            acc[i, 1] = 0.0
-            acc[i, 2] = 0.0
-            drho[i] = 0.0
-            mu_max[i] = 0.0
-            continue
-        a0 = 0.0
-        a1 = 0.0
-        a2 = 0.0
-        dr = 0.0
-        dd = 0.0
-        mumax = 0.0
+        a0 = a1 = a2 = dr = dd = mumax = 0.0
         cell = cells[i]
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
                 j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
-                    fluid_j = kind[j] == 0
-                    if not fluid_i and not fluid_j:
+                    if not fluid_i and kind[j] != 0:
                         continue
-                    r0 = xi0 - x[j, 0]
-                    r1 = 0.0
-                    r2_ = 0.0
-                    rr = r0 * r0
-                    if dim >= 2:
-                        r1 = xi1 - x[j, 1]
-                        rr += r1 * r1
-                    if dim >= 3:
-                        r2_ = xi2 - x[j, 2]
-                        rr += r2_ * r2_
-                    if rr >= r2max or rr < 1e-24 * r2max:
-                        continue
-                    fij = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
-                    vr = (vi0 - v[j, 0]) * r0
-                    if dim >= 2:
-                        vr += (vi1 - v[j, 1]) * r1
-                    if dim >= 3:
-                        vr += (vi2 - v[j, 2]) * r2_
-                    mj = mass[j]
-                    # Artificial viscosity on approaching pairs, written without a branch (a
-                    # mispredicted branch per pair cost more than the arithmetic).
-                    mu = min(vr, 0.0) / (rr + eta2)  # mu_ij / h, <= 0
-                    mumax = max(mumax, -mu)
-                    if fluid_i and not fluid_j and rep[j]:
-                        # a repulsive wall particle (boundaries/repulsive.py): its force and the
-                        # artificial viscosity with rho_j = rho_i; no pressure, no continuity term
-                        s = -mj * (-av * mu + beta * h * h * mu * mu) / rhoi * fij
-                        s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mj / (mass[i] + mj)
-                        a0 += s * r0
-                        a1 += s * r1
-                        a2 += s * r2_
-                        continue
-                    dr += mj * vr * fij
-                    pij = pri + pr[j] + (-av * mu + beta * h * h * mu * mu) * 2.0 / (rhoi + rho[j])
-                    if fluid_i:
-                        if fluid_j and dhc0 > 0.0:
-                            drh = rho[j] - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
-                            dd -= 2.0 * drh * fij * vol[j]
-                        s = -mj * pij * fij
-                        a0 += s * r0
-                        a1 += s * r1
-                        a2 += s * r2_
-                        if nu > 0.0:  # laminar viscosity (Morris et al. 1997)
-                            lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2_lap)
-                            a0 += lv * (vi0 - vw[j, 0])
-                            a1 += lv * (vi1 - vw[j, 1])
-                            a2 += lv * (vi2 - vw[j, 2])
-        if fluid_i:
-            acc[i, 0] = a0 + gx
-            acc[i, 1] = a1 + gy
-            acc[i, 2] = a2 + gz
-            drho[i] = (dr if continuity_fluid else 0.0) + dhc0 * dd
-        else:
-            acc[i, 0] = 0.0
-            acc[i, 1] = 0.0
-            acc[i, 2] = 0.0
-            drho[i] = dr
-        mu_max[i] = h * mumax
+                    s0, s1, s2, sr, sd, m = _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho,
+                                                  mass, vol, kind, pr, vw, rep, dim, kcode, prm)
+                    a0 += s0
+                    a1 += s1
+                    a2 += s2
+                    dr += sr
+                    dd += sd
+                    mumax = max(mumax, m)
+        _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+
+
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, nbrs, dtag,
+                       ktag, fac_g, inv_h, h, r2max,
+                       alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
+                       acc, drho, mu_max):
+    """wcsph_rates over the pairs of a Verlet list (neighbours/verlet_list.py: row i is
+    nbrs[offs[i]:offs[i + 1] - 1], wall particles list only fluid) instead of cell rows; the
+    same terms in the same order of neighbours, so the same rates."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    gx, gy, gz = g[0], g[1], g[2]
+    prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
+           k_rep, inv_hr)
+    for i in prange(x.shape[0]):
+        fluid_i = kind[i] == 0
+        if not fluid_i and rep[i]:
+            _store(i, False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+            continue
+        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
+        vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
+        rhoi = rho[i]
+        pri = pr[i]
+        a0 = a1 = a2 = dr = dd = mumax = 0.0
+        for k in range(offs[i], offs[i + 1] - 1):
+            s0, s1, s2, sr, sd, m = _pair(i, nbrs[k], fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho,
+                                          mass, vol, kind, pr, vw, rep, dim, kcode, prm)
+            a0 += s0
+            a1 += s1
+            a2 += s2
+            dr += sr
+            dd += sd
+            mumax = max(mumax, m)
+        _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
 
 
 @njit(cache=True, parallel=True)
@@ -283,11 +332,15 @@ class WCSPH:
         d = self.diffusion
         dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
         hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
-        wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
-                    reach, self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
-                    self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
-                    not isinstance(self.density, Summation), nu, vw, *self.repulsion(ps),
-                    self.acc, self.drho, self.mu_max)
+        terms = (self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
+                 self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
+                 not isinstance(self.density, Summation), nu, vw, *self.repulsion(ps), self.acc, self.drho, self.mu_max)
+        if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
+            wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cl.pairs.offs, cl.pairs.nbrs,
+                               (0,) * dim, *terms)
+        else:
+            wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
+                        reach, *terms)
         if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
             self.drho[ps.ghost.astype(np.bool_)] = 0.0
         return self.acc, self.drho

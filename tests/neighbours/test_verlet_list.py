@@ -1,0 +1,73 @@
+"""The Verlet list: exactly the all-pairs sets within its reach, still complete after moves up
+to half the skin, refused beyond; the WCSPH rates over it equal the rates over cell rows."""
+import numpy as np
+import pytest
+
+import lisse
+from lisse.neighbours import CellList, Grid, all_pairs
+from lisse.neighbours.verlet_list import VerletList
+from lisse.simulation import Simulation
+
+
+def listed(x3, kind, radius, dim, skin=0.1):
+    vl = VerletList(radius, skin)
+    cl = CellList(Grid.covering(np.zeros(dim), np.ones(dim), vl.reach, dim))
+    order = cl.build(x3)
+    order = np.arange(len(x3)) if order is None else order
+    xs, ks = x3[order].copy(), kind[order].copy()
+    vl.build(xs, ks, cl)
+    pairs = {(int(order[i]), int(order[j])) for i in range(len(xs)) for j in vl.pairs(i)}
+    return vl, xs, order, pairs
+
+
+@pytest.mark.parametrize("dim,n", [(1, 300), (2, 700), (3, 900)])
+def test_lists_all_pairs_within_reach_but_wall_wall(dim, n):
+    rng = np.random.default_rng(7 + dim)
+    x = rng.random((n, dim))
+    x3 = np.zeros((n, 3))
+    x3[:, :dim] = x
+    kind = (rng.random(n) < 0.3).astype(np.int8)  # 30 % wall particles
+    radius = 0.1 if dim > 1 else 0.02
+    vl, _, _, pairs = listed(x3, kind, radius, dim)
+    expected = {(i, j) for i, j in all_pairs(x, vl.reach) if kind[i] == 0 or kind[j] == 0}
+    assert pairs == expected
+
+
+def test_complete_after_moves_within_half_the_skin_and_refused_beyond():
+    rng = np.random.default_rng(3)
+    n, radius, skin = 800, 0.08, 0.2
+    x3 = np.zeros((n, 3))
+    x3[:, :2] = 0.1 + 0.8 * rng.random((n, 2))
+    kind = np.zeros(n, dtype=np.int8)
+    vl, xs, order, pairs = listed(x3, kind, radius, 2, skin)
+    # every particle moves by just under skin / 2 x radius, in a random direction
+    ang = rng.random(n) * 2 * np.pi
+    step = 0.4999 * skin * radius
+    moved = xs.copy()
+    moved[:, 0] += step * np.cos(ang)
+    moved[:, 1] += step * np.sin(ang)
+    assert vl.holds(moved, xs)
+    now = {(int(order[i]), int(order[j])) for i, j in all_pairs(moved[:, :2], radius)}
+    assert now <= pairs
+    moved[5, 0] += 0.01 * skin * radius  # one particle a little further: the list no longer holds
+    assert not vl.holds(moved, xs)
+    assert not vl.holds(moved[:-1], xs[:-1])  # a particle taken out: rebuild (indices changed)
+
+
+def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows():
+    case = lisse.builtin_case("dam-break", dp=0.05, t_end=0.1)
+    sim = Simulation(case, threads=1)
+    sim.run(None)  # a collapsing column: particles out of lattice order, walls and fluid mixed
+    s = sim.system
+    assert s.pairs is not None and 0 < s.pairs.builds < sim.step  # kept for several steps
+    s.sort()
+    cl = s.cell_list
+    acc_l, drho_l = (a.copy() for a in s.scheme.rates(s.particles, cl))
+    pairs, cl.pairs = cl.pairs, None
+    try:
+        acc_c, drho_c = s.scheme.rates(s.particles, cl)
+    finally:
+        cl.pairs = pairs
+    # the same pairs in the same order: the same sums to the last bit
+    assert np.array_equal(acc_l, acc_c) and np.array_equal(drho_l, drho_c)
+    assert np.abs(acc_c).max() > 1.0  # a non-trivial state
