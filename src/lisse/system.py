@@ -20,7 +20,8 @@ from .case.flows import FLOWS
 from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
-from .neighbours.verlet_list import VerletList
+from .neighbours.verlet_list import MAX_BYTES as LIST_MAX_BYTES
+from .neighbours.verlet_list import VerletList, list_bytes
 from .particles import FLUID, WALL, ParticleSet
 from .physics.density import Continuity, Summation
 from .physics.diffusion import DeltaSPH
@@ -114,10 +115,12 @@ class System:
             self.periodic.wrap(self.particles.x)
         mirror_walls = [(k, w) for k, w in enumerate(case.walls) if (w.boundary or case.boundary) == "mirror"]
         # A Verlet list for the WCSPH loop where the set the loops see is the particles themselves
-        # (periodic and mirror images are made anew at every evaluation); its cells reach the
-        # list's radius, so they stay valid between builds (neighbours/verlet_list.py).
+        # (periodic and mirror images are made anew at every evaluation) and the list fits in
+        # memory; its cells reach the list's radius, so they stay valid between builds
+        # (neighbours/verlet_list.py).
         self.pairs = None
-        if isinstance(self.scheme, WCSPH) and not case.periodic and not mirror_walls:
+        if (isinstance(self.scheme, WCSPH) and not case.periodic and not mirror_walls
+                and list_bytes(self.particles.n, dim, self.scheme.radius, dp) <= LIST_MAX_BYTES):
             self.pairs = VerletList(self.scheme.radius)
             self.particles.add_field("x_list", self.particles.x.copy())  # positions at the list's build
         grid = Grid.covering(lo, hi, self.pairs.reach if self.pairs is not None else self.scheme.radius, dim)
@@ -303,7 +306,7 @@ class System:
             ps.reorder(order)
         if self.pairs is not None:
             ps.x_list[:] = ps.x
-            self.pairs.build(ps.x, ps.kind, self.cell_list)
+            self.pairs.build(ps.x_list, ps.kind, self.cell_list)
 
     def rates(self, t: float):
         """The rates (acc, drho) of every particle; the rates of the other integrated fields

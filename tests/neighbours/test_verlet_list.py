@@ -52,6 +52,9 @@ def test_complete_after_moves_within_half_the_skin_and_refused_beyond():
     moved[5, 0] += 0.01 * skin * radius  # one particle a little further: the list no longer holds
     assert not vl.holds(moved, xs)
     assert not vl.holds(moved[:-1], xs[:-1])  # a particle taken out: rebuild (indices changed)
+    moved[5, 0] = xs[5, 0]
+    assert vl.holds(moved, xs)
+    assert not vl.holds(moved, xs.copy())  # fields replaced wholesale (a checkpoint): rebuild
 
 
 def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows():
@@ -71,3 +74,26 @@ def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows():
     # the same pairs in the same order: the same sums to the last bit
     assert np.array_equal(acc_l, acc_c) and np.array_equal(drho_l, drho_c)
     assert np.abs(acc_c).max() > 1.0  # a non-trivial state
+
+
+def test_memory_estimate_and_the_cell_row_fallback(monkeypatch):
+    import lisse.system
+    from lisse.neighbours.verlet_list import list_bytes
+
+    case = lisse.builtin_case("dam-break", dp=0.05, t_end=0.05)
+    listed_run = Simulation(case, threads=1)
+    s = listed_run.system
+    listed_run.run(None)
+    room = 1.2 * 4 * s.pairs.offs[-1]  # the row room of the last build, with the 20 % to grow
+    est = list_bytes(s.particles.n, 2, s.scheme.radius, case.dp)
+    assert 0.7 * room < est < 1.5 * room
+    # a list over the memory budget is not kept: the loop runs over cell rows, same physics
+    monkeypatch.setattr(lisse.system, "LIST_MAX_BYTES", 1000.0)
+    rows_run = Simulation(case, threads=1)
+    assert rows_run.system.pairs is None and rows_run.system.cell_list.pairs is None
+    rows_run.run(None)
+    a, b = listed_run.system.particles, rows_run.system.particles
+    xa, xb = a.x[np.argsort(a.id)], b.x[np.argsort(b.id)]
+    assert listed_run.step == rows_run.step
+    # the same sums in another order (the cell-row run sorts at every step): rounding apart
+    assert np.abs(xa - xb).max() < 1e-9

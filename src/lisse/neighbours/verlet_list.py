@@ -7,18 +7,22 @@ since then, every pair now within the support is on the list, and the pair loops
 distance of the listed pairs only. The list is rebuilt (and the particles sorted by cell again)
 when a particle has moved further.
 
-Why: the cell rows a 2D search reads hold about twice the particles within the support, and
-testing those candidates, with a branch that mispredicts about half the time, was about 40 %
-of the WCSPH loop. A list with a 10 % skin holds about 1.2 times the pairs within the support
-and is built every few steps (dam break at dp = 0.0175 m: about every 6 to 8 steps).
+Why: the cell rows a 2D search reads hold about 2.5 times the particles within the support,
+and testing those candidates, with a branch that mispredicts about half the time, was about a
+third of the WCSPH loop. The skin trades the list's length against how often it is built;
+measured on the dam break at dp = 0.0175 m (1 thread, CPU time per step over the first 0.6 s
+and 1.2 s, rates plus builds): skin 0.02 5.7 ms, 0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5,
+0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
+about 1.05 times the pairs within the support and is built every 4 to 5 steps.
 
 The cell list stays valid between builds for any search of radius up to the support: its cells
 are sized for (1 + skin) x the support (see System), and a particle is at most skin / 2 x the
 support from where its cell was taken. So the other compiled loops keep using cell rows.
 
 A wall particle lists only its fluid neighbours: the wall-wall pairs do nothing in the loops
-that use the list. Storage: compressed rows (offsets, neighbours), int32 indices, about
-4 (1 + skin)^d x (neighbours per particle) bytes per particle.
+that use the list. Storage: one row per particle with room for every particle of the cell rows
+around it (so the list is filled in one branch-free pass, with no counting pass first), int32
+indices: about 4 x 2.5 x (pairs within the support) bytes per particle in 2D, 4 x 3.7 x in 3D.
 """
 from __future__ import annotations
 
@@ -27,33 +31,27 @@ from numba import njit, prange
 
 from .cell_list import CellList, offsets, row_range
 
-SKIN = 0.1  # the list's extra reach, as a fraction of the support radius
+SKIN = 0.05  # the extra reach, as a fraction of the support radius (see the module docstring)
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def _count(x, kind, cells, start, nx, ny, dim, reach, r2, counts):
+@njit(cache=True, parallel=True)
+def _candidates(cells, start, nx, ny, dim, reach, cap):
+    """The number of particles in the cell rows around each particle: room for its row."""
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
-        fluid_i = kind[i] == 0
-        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-        c = cells[i]
+    for i in prange(cells.shape[0]):
         k = 0
         for dz in range(-rz, rz + 1):
             for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
-                for j in range(j0, j1):
-                    a = xi0 - x[j, 0]
-                    b = xi1 - x[j, 1]
-                    e = xi2 - x[j, 2]
-                    # bitwise, without a branch: about half the candidates are rejected, at random
-                    k += (a * a + b * b + e * e < r2) & (j != i) & (fluid_i | (kind[j] == 0))
-        counts[i] = k
+                j0, j1 = row_range(cells[i], dy, dz, nx, ny, start, reach)
+                k += j1 - j0
+        cap[i] = k
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs):
-    """Row i is nbrs[offs[i]:offs[i + 1] - 1]; each row has one spare slot at its end, which the
-    branch-free fill writes into and leaves."""
+def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts):
+    """Row i is nbrs[offs[i]:offs[i] + counts[i]]; offs leaves room for every candidate, so the
+    fill writes every candidate into the next free slot and keeps it by moving on or not,
+    without a branch (about half the candidates are rejected, at random)."""
     ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
@@ -69,6 +67,7 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs):
                     e = xi2 - x[j, 2]
                     nbrs[k] = j
                     k += (a * a + b * b + e * e < r2) & (j != i) & (fluid_i | (kind[j] == 0))
+        counts[i] = k - offs[i]
 
 
 @njit(cache=True, parallel=True)
@@ -82,6 +81,15 @@ def _largest_shift2(x, x0):
     return m
 
 
+MAX_BYTES = 512 * 2**20  # a larger list is not kept: the loops use cell rows instead
+
+
+def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -> float:
+    """About how many bytes the list of n particles on a lattice of spacing dp takes: each row
+    has room for the particles of 5^dim cells of side (1 + skin) radius / 2, with 20 % to grow."""
+    return 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
+
+
 class VerletList:
     """The pair list of one particle set: `build` it from a cell list, ask `holds` before use."""
 
@@ -91,7 +99,8 @@ class VerletList:
         self.offs = np.zeros(1, dtype=np.int64)
         self.nbrs = np.zeros(0, dtype=np.int32)
         self.builds = 0
-        self._counts = np.zeros(0, dtype=np.int64)
+        self._built_on = None  # the build positions the list was made from
+        self.counts = np.zeros(0, dtype=np.int64)
 
     @property
     def reach(self) -> float:
@@ -99,28 +108,32 @@ class VerletList:
         return self.radius * (1.0 + self.skin)
 
     def build(self, x: np.ndarray, kind: np.ndarray, cl: CellList) -> None:
-        """List the pairs closer than `reach` of the positions x (sorted, with cl built on them)."""
+        """List the pairs closer than `reach` of the positions x (sorted, with cl built on them).
+        x is the array of build positions that `holds` is later asked about; the list holds
+        for that array only, so particle fields replaced wholesale (a restored checkpoint)
+        force a new build."""
         n = x.shape[0]
-        if self._counts.shape[0] != n:
-            self._counts = np.zeros(n, dtype=np.int64)
         cells, start, nx, ny, dim, reach = cl.args
-        r2 = self.reach**2
-        _count(x, kind, cells, start, nx, ny, dim, reach, r2, self._counts)
+        cap = np.empty(n, dtype=np.int64)
+        _candidates(cells, start, nx, ny, dim, reach, cap)
         offs = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(self._counts + 1, out=offs[1:])
-        nbrs = np.empty(offs[-1], dtype=np.int32)
-        _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs)
-        self.offs, self.nbrs = offs, nbrs
+        np.cumsum(cap, out=offs[1:])
+        if self.nbrs.shape[0] < offs[-1]:
+            self.nbrs = np.empty(int(1.2 * offs[-1]), dtype=np.int32)  # room to grow without reallocating
+        counts = np.empty(n, dtype=np.int64)
+        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts)
+        self.offs, self.counts = offs, counts
+        self._built_on = x
         self.builds += 1
 
     def holds(self, x: np.ndarray, x_built: np.ndarray) -> bool:
         """True while no particle has moved more than skin / 2 x the support since the build
         (positions x_built), so that the list still holds every pair within the support."""
-        if x.shape[0] + 1 != self.offs.shape[0]:
+        if x_built is not self._built_on or x.shape[0] + 1 != self.offs.shape[0]:
             return False
         limit = 0.5 * self.skin * self.radius
         return _largest_shift2(x, x_built) <= limit * limit
 
     def pairs(self, i: int) -> np.ndarray:
         """The listed neighbours of particle i (for tests and probes)."""
-        return self.nbrs[self.offs[i]: self.offs[i + 1] - 1]
+        return self.nbrs[self.offs[i]: self.offs[i] + self.counts[i]]

@@ -130,7 +130,8 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
                 alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                 acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring),
-    over the neighbours the cell list gives.
+    over the neighbours the cell list gives; return (max_i mu_max_i, max_i |a_i|^2) for the
+    time-step limits (step_limits, computed in the same pass).
 
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
     (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
@@ -150,6 +151,8 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
     gx, gy, gz = g[0], g[1], g[2]
     prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
            k_rep, inv_hr)  # eta^2 of the viscosity, eta^2 of the Laplacian (see the module docstring)
+    mu_all = 0.0
+    a2_all = 0.0
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
         if not fluid_i and rep[i]:  # a repulsive wall particle has no rates
@@ -176,21 +179,26 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
                     dd += sd
                     mumax = max(mumax, m)
         _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_all = max(mu_all, mu_max[i])
+        a2_all = max(a2_all, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+    return mu_all, a2_all
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, nbrs, dtag,
+def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                        acc, drho, mu_max):
     """wcsph_rates over the pairs of a Verlet list (neighbours/verlet_list.py: row i is
-    nbrs[offs[i]:offs[i + 1] - 1], wall particles list only fluid) instead of cell rows; the
+    nbrs[offs[i]:offs[i] + counts[i]], wall particles list only fluid) instead of cell rows; the
     same terms in the same order of neighbours, so the same rates."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     gx, gy, gz = g[0], g[1], g[2]
     prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
            k_rep, inv_hr)
+    mu_all = 0.0
+    a2_all = 0.0
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
         if not fluid_i and rep[i]:
@@ -201,7 +209,7 @@ def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, nbrs, dtag,
         rhoi = rho[i]
         pri = pr[i]
         a0 = a1 = a2 = dr = dd = mumax = 0.0
-        for k in range(offs[i], offs[i + 1] - 1):
+        for k in range(offs[i], offs[i] + counts[i]):
             s0, s1, s2, sr, sd, m = _pair(i, nbrs[k], fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho,
                                           mass, vol, kind, pr, vw, rep, dim, kcode, prm)
             a0 += s0
@@ -211,6 +219,9 @@ def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, nbrs, dtag,
             dd += sd
             mumax = max(mumax, m)
         _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_all = max(mu_all, mu_max[i])
+        a2_all = max(a2_all, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+    return mu_all, a2_all
 
 
 @njit(cache=True, parallel=True)
@@ -336,10 +347,11 @@ class WCSPH:
                  self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
                  not isinstance(self.density, Summation), nu, vw, *self.repulsion(ps), self.acc, self.drho, self.mu_max)
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
-            wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cl.pairs.offs, cl.pairs.nbrs,
-                               (0,) * dim, *terms)
+            vl = cl.pairs
+            self._largest = wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, vl.offs,
+                                               vl.counts, vl.nbrs, (0,) * dim, *terms)
         else:
-            wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
+            self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
                         reach, *terms)
         if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
             self.drho[ps.ghost.astype(np.bool_)] = 0.0
@@ -355,7 +367,7 @@ class WCSPH:
         """(dt_cv, dt_f) of Monaghan & Kos (1999) from the last rates:
         dt_cv = min_i h / (c0 + max_j |mu_ij|), dt_f = min_i sqrt(h / |a_i|)."""
         h = self.h
-        mu, a2 = step_limits(self.acc, self.mu_max)
+        mu, a2 = self._largest  # max_i mu_max_i, max_i |a_i|^2 of the last rates
         dt_cv = h / (self.eos.c0 + mu)
         dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
         return dt_cv, dt_f
