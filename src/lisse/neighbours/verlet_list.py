@@ -13,7 +13,7 @@ third of the WCSPH loop. The skin trades the list's length against how often it 
 measured on the dam break at dp = 0.0175 m (1 thread, CPU time per step over the first 0.6 s
 and 1.2 s, rates plus builds): skin 0.02 5.7 ms, 0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5,
 0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
-about 1.05 times the pairs within the support and is built every 4 to 5 steps.
+about 1.05 times the pairs within the support and is built every 4 to 6 steps.
 
 The cell list stays valid between builds for any search of radius up to the support: its cells
 are sized for (1 + skin) x the support (see System), and a particle is at most skin / 2 x the
