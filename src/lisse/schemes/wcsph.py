@@ -108,9 +108,10 @@ def _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho, mas
 
 
 @njit(cache=True, inline="always")
-def _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max):
+def _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max):
     """Write particle i's sums: gravity added to a fluid particle's acceleration, a wall
-    particle's acceleration 0 (it does not move by the rates)."""
+    particle's acceleration 0 (it does not move by the rates). Returns its mu_max and |a|^2."""
+    a0, a1, a2, dr, dd, mumax = sums
     if fluid_i:
         acc[i, 0] = a0 + gx
         acc[i, 1] = a1 + gy
@@ -122,6 +123,22 @@ def _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, 
         acc[i, 2] = 0.0
         drho[i] = dr
     mu_max[i] = h * mumax
+    return mu_max[i], acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2]
+
+
+@njit(cache=True, inline="always")
+def _add(sums, terms):
+    """Running sums of a particle's pair terms (the last one, |mu|, a running maximum)."""
+    return (sums[0] + terms[0], sums[1] + terms[1], sums[2] + terms[2], sums[3] + terms[3], sums[4] + terms[4],
+            max(sums[5], terms[5]))
+
+
+@njit(cache=True, inline="always")
+def _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr):
+    """The loop constants _pair takes, with eta^2 of the viscosity and of the Laplacian (see the
+    module docstring)."""
+    return (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, g[0], g[1], g[2], nu,
+            k_rep, inv_hr)
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
@@ -149,38 +166,25 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
     gx, gy, gz = g[0], g[1], g[2]
-    prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
-           k_rep, inv_hr)  # eta^2 of the viscosity, eta^2 of the Laplacian (see the module docstring)
+    prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     mu_all = 0.0
     a2_all = 0.0
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
-        if not fluid_i and rep[i]:  # a repulsive wall particle has no rates
-            _store(i, False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-            continue
-        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-        vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
-        rhoi = rho[i]
-        pri = pr[i]
-        a0 = a1 = a2 = dr = dd = mumax = 0.0
-        cell = cells[i]
-        for dz in range(-rz, rz + 1):
-            for dy in range(-ry, ry + 1):
-                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
-                for j in range(j0, j1):
-                    if not fluid_i and kind[j] != 0:
-                        continue
-                    s0, s1, s2, sr, sd, m = _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho,
-                                                  mass, vol, kind, pr, vw, rep, dim, kcode, prm)
-                    a0 += s0
-                    a1 += s1
-                    a2 += s2
-                    dr += sr
-                    dd += sd
-                    mumax = max(mumax, m)
-        _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-        mu_all = max(mu_all, mu_max[i])
-        a2_all = max(a2_all, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        if fluid_i or not rep[i]:  # a repulsive wall particle has no rates
+            xi0, xi1, xi2, vi0, vi1, vi2 = x[i, 0], x[i, 1], x[i, 2], v[i, 0], v[i, 1], v[i, 2]
+            cell = cells[i]
+            for dz in range(-rz, rz + 1):
+                for dy in range(-ry, ry + 1):
+                    j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                    for j in range(j0, j1):
+                        if fluid_i or kind[j] == 0:  # wall-wall pairs do nothing
+                            sums = _add(sums, _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rho[i], pr[i], x, v,
+                                                    rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm))
+        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_all = max(mu_all, m)
+        a2_all = max(a2_all, a2)
     return mu_all, a2_all
 
 
@@ -195,32 +199,20 @@ def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, dtag,
     kcode = len(ktag) - 1
     dim = len(dtag)
     gx, gy, gz = g[0], g[1], g[2]
-    prm = (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, gx, gy, gz, nu,
-           k_rep, inv_hr)
+    prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     mu_all = 0.0
     a2_all = 0.0
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
-        if not fluid_i and rep[i]:
-            _store(i, False, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-            continue
-        xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
-        vi0, vi1, vi2 = v[i, 0], v[i, 1], v[i, 2]
-        rhoi = rho[i]
-        pri = pr[i]
-        a0 = a1 = a2 = dr = dd = mumax = 0.0
-        for k in range(offs[i], offs[i] + counts[i]):
-            s0, s1, s2, sr, sd, m = _pair(i, nbrs[k], fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho,
-                                          mass, vol, kind, pr, vw, rep, dim, kcode, prm)
-            a0 += s0
-            a1 += s1
-            a2 += s2
-            dr += sr
-            dd += sd
-            mumax = max(mumax, m)
-        _store(i, fluid_i, a0, a1, a2, dr, dd, mumax, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-        mu_all = max(mu_all, mu_max[i])
-        a2_all = max(a2_all, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        if fluid_i or not rep[i]:
+            xi0, xi1, xi2, vi0, vi1, vi2 = x[i, 0], x[i, 1], x[i, 2], v[i, 0], v[i, 1], v[i, 2]
+            for k in range(offs[i], offs[i] + counts[i]):
+                sums = _add(sums, _pair(i, nbrs[k], fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rho[i], pr[i], x, v, rho,
+                                        mass, vol, kind, pr, vw, rep, dim, kcode, prm))
+        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_all = max(mu_all, m)
+        a2_all = max(a2_all, a2)
     return mu_all, a2_all
 
 
