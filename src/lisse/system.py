@@ -299,14 +299,22 @@ class System:
         With a Verlet list, only once the list no longer holds every pair within the support;
         then the list is built again on the sorted particles."""
         ps = self.particles
-        if self.pairs is not None and self.pairs.holds(ps.x, ps.x_list):
-            return
-        order = self.cell_list.build(ps.x)
+        if self.pairs is None:
+            order = self.cell_list.build(ps.x)
+            if order is not None:
+                ps.reorder(order)
+        elif not self.pairs.holds(ps.x, ps.x_list):
+            ps.x_list[:] = ps.x
+            self._build_pairs()
+
+    def _build_pairs(self) -> None:
+        """Sort the particles by the cells of the build positions `x_list` and list the pairs
+        on them (after a sort that is due, and after a restored checkpoint)."""
+        ps = self.particles
+        order = self.cell_list.build(ps.x_list)
         if order is not None:
             ps.reorder(order)
-        if self.pairs is not None:
-            ps.x_list[:] = ps.x
-            self.pairs.build(ps.x_list, ps.kind, self.cell_list)
+        self.pairs.build(ps.x_list, ps.kind, self.cell_list)
 
     def rates(self, t: float):
         """The rates (acc, drho) of every particle; the rates of the other integrated fields
@@ -386,10 +394,7 @@ class System:
             ps = self.particles
             if "x_list" not in ps.fields:  # a checkpoint from before the list: build it now
                 ps.add_field("x_list", ps.x.copy())
-            order = self.cell_list.build(ps.x_list)
-            if order is not None:
-                ps.reorder(order)
-            self.pairs.build(ps.x_list, ps.kind, self.cell_list)
+            self._build_pairs()
 
     def _conduction(self, ps, cl) -> np.ndarray:
         cells, start, nx, ny, dim, reach = cl.args

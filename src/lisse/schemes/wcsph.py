@@ -343,8 +343,8 @@ class WCSPH:
             self._largest = wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, vl.offs,
                                                vl.counts, vl.nbrs, (0,) * dim, *terms)
         else:
-            self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny, (0,) * dim,
-                        reach, *terms)
+            self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny,
+                                        (0,) * dim, reach, *terms)
         if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
             self.drho[ps.ghost.astype(np.bool_)] = 0.0
         return self.acc, self.drho
