@@ -1,5 +1,7 @@
-"""The Verlet list: exactly the all-pairs sets within its reach, still complete after moves up
-to half the skin, refused beyond; the WCSPH rates over it equal the rates over cell rows."""
+"""The Verlet list: exactly the all-pairs sets within its reach, each pair once, still complete
+after moves up to half the skin, refused beyond; the WCSPH rates over it (each pair computed once,
+added to both particles) equal the rates over cell rows up to rounding, for any number of threads."""
+import numba
 import numpy as np
 import pytest
 
@@ -16,7 +18,10 @@ def listed(x3, kind, radius, dim, skin=0.1):
     order = np.arange(len(x3)) if order is None else order
     xs, ks = x3[order].copy(), kind[order].copy()
     vl.build(xs, ks, cl)
-    pairs = {(int(order[i]), int(order[j])) for i in range(len(xs)) for j in vl.pairs(i)}
+    rows = [vl.pairs(i) for i in range(len(xs))]
+    assert all((row > i).all() and (np.diff(row) > 0).all() for i, row in enumerate(rows))  # j > i, once each
+    pairs = {frozenset((int(order[i]), int(order[j]))) for i in range(len(xs)) for j in rows[i]}
+    assert len(pairs) == sum(len(r) for r in rows)
     return vl, xs, order, pairs
 
 
@@ -29,7 +34,7 @@ def test_lists_all_pairs_within_reach_but_wall_wall(dim, n):
     kind = (rng.random(n) < 0.3).astype(np.int8)  # 30 % wall particles
     radius = 0.1 if dim > 1 else 0.02
     vl, _, _, pairs = listed(x3, kind, radius, dim)
-    expected = {(i, j) for i, j in all_pairs(x, vl.reach) if kind[i] == 0 or kind[j] == 0}
+    expected = {frozenset((i, j)) for i, j in all_pairs(x, vl.reach) if kind[i] == 0 or kind[j] == 0}
     assert pairs == expected
 
 
@@ -47,7 +52,7 @@ def test_complete_after_moves_within_half_the_skin_and_refused_beyond():
     moved[:, 0] += step * np.cos(ang)
     moved[:, 1] += step * np.sin(ang)
     assert vl.holds(moved, xs)
-    now = {(int(order[i]), int(order[j])) for i, j in all_pairs(moved[:, :2], radius)}
+    now = {frozenset((int(order[i]), int(order[j]))) for i, j in all_pairs(moved[:, :2], radius)}
     assert now <= pairs
     moved[5, 0] += 0.01 * skin * radius  # one particle a little further: the list no longer holds
     assert not vl.holds(moved, xs)
@@ -57,23 +62,32 @@ def test_complete_after_moves_within_half_the_skin_and_refused_beyond():
     assert not vl.holds(moved, xs.copy())  # fields replaced wholesale (a checkpoint): rebuild
 
 
-def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows():
+def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows_for_any_threads():
     case = lisse.builtin_case("dam-break", dp=0.05, t_end=0.1)
     sim = Simulation(case, threads=1)
     sim.run(None)  # a collapsing column: particles out of lattice order, walls and fluid mixed
     s = sim.system
     assert s.pairs is not None and 0 < s.pairs.builds < sim.step  # kept for several steps
+    assert s.pairs.colours > 1 and s.pairs.chunk * s.pairs.colours < s.particles.n  # chunks run side by side
     s.sort()
     cl = s.cell_list
-    acc_l, drho_l = (a.copy() for a in s.scheme.rates(s.particles, cl))
+    listed = {}
+    for threads in (1, 2):
+        numba.set_num_threads(threads)
+        listed[threads] = [a.copy() for a in s.scheme.rates(s.particles, cl)] + [s.scheme.mu_max.copy()]
+    numba.set_num_threads(1)
+    # each particle's sums in a fixed order: the same to the last bit on 1 and 2 threads
+    assert all(np.array_equal(a, b) for a, b in zip(listed[1], listed[2]))
     pairs, cl.pairs = cl.pairs, None
     try:
-        acc_c, drho_c = s.scheme.rates(s.particles, cl)
+        rows = [a.copy() for a in s.scheme.rates(s.particles, cl)] + [s.scheme.mu_max.copy()]
     finally:
         cl.pairs = pairs
-    # the same pairs in the same order: the same sums to the last bit
-    assert np.array_equal(acc_l, acc_c) and np.array_equal(drho_l, drho_c)
-    assert np.abs(acc_c).max() > 1.0  # a non-trivial state
+    # the same terms summed in another order: equal up to rounding (1e-12 of the largest term)
+    for a, b in zip(listed[1], rows):
+        assert np.abs(a - b).max() <= 1e-12 * np.abs(b).max()
+    assert np.array_equal(listed[1][2], rows[2])  # a maximum is exact in any order
+    assert np.abs(rows[0]).max() > 1.0  # a non-trivial state
 
 
 def test_memory_estimate_and_the_cell_row_fallback(monkeypatch):

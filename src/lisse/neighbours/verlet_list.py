@@ -1,17 +1,19 @@
 """Verlet neighbour list: the pairs within the support plus a skin, kept for several steps
 (Verlet 1967; Allen & Tildesley 1987, section 5.3.1).
 
-Each particle lists the particles within (1 + skin) x the support radius of it, found through
-the cell list when the list is built; as long as no particle has moved more than half the skin
-since then, every pair now within the support is on the list, and the pair loops test the
-distance of the listed pairs only. The list is rebuilt (and the particles sorted by cell again)
-when a particle has moved further.
+Each pair is listed once: particle i lists the particles j > i (in the sorted order) within
+(1 + skin) x the support radius of it, found through the cell list when the list is built; as
+long as no particle has moved more than half the skin since then, every pair now within the
+support is on the list, and the pair loops test the distance of the listed pairs only. The list is
+rebuilt (and the particles sorted by cell again) when a particle has moved further. A loop over
+the list computes each pair's terms once and adds them to both particles; `chunk` and `colours`
+say how its rows can be shared among threads without two threads writing the same particle.
 
 Why: the cell rows a 2D search reads hold about 2.5 times the particles within the support,
 and testing those candidates, with a branch that mispredicts about half the time, was about a
 third of the WCSPH loop. The skin trades the list's length against how often it is built;
 measured on the dam break at dp = 0.0175 m (1 thread, CPU time per step over the first 0.6 s
-and 1.2 s, rates plus builds): skin 0.02 5.7 ms, 0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5,
+and 1.2 s, rates plus builds, with a list of both directions of each pair): skin 0.02 5.7 ms, 0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5,
 0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
 about 1.05 times the pairs within the support and is built every 4 to 6 steps.
 
@@ -19,10 +21,14 @@ The cell list stays valid between builds for any search of radius up to the supp
 are sized for (1 + skin) x the support (see System), and a particle is at most skin / 2 x the
 support from where its cell was taken. So the other compiled loops keep using cell rows.
 
-A wall particle lists only its fluid neighbours: the wall-wall pairs do nothing in the loops
-that use the list. Storage: one row per particle with room for every particle of the cell rows
-around it (so the list is filled in one branch-free pass, with no counting pass first), int32
-indices: about 4 x 2.5 x (pairs within the support) bytes per particle in 2D, 4 x 3.7 x in 3D.
+Wall-wall pairs are left out: they do nothing in the loops that use the list. Storage: one row
+per particle with room for every particle after it in the cell rows around it (so the list is
+filled in one branch-free pass, with no counting pass first), int32 indices: about
+4 x 2.5 x (pairs listed per particle) bytes per particle in 2D, 4 x 3.7 x in 3D.
+
+Listing each pair once halves the list and the pair terms computed: the WCSPH rates of the dam
+break (dp = 0.0175 m, t = 0.3 s, 8,055 particles, 1 thread, best of 5 x 100) took 1.56-1.67 ms
+against 2.37-2.53 ms over a list of both directions (97,559 pairs against 195,118).
 """
 from __future__ import annotations
 
@@ -34,40 +40,50 @@ from .cell_list import CellList, offsets, row_range
 SKIN = 0.05  # the extra reach, as a fraction of the support radius (see the module docstring)
 
 
+@njit(cache=True, inline="always")
+def _ahead(i, dy, dz, j0):
+    """Where the candidates after particle i start in the cell row (dy, dz) around it: the
+    particles of the rows ahead in the cell order come after i, those of its own row from i + 1."""
+    return i + 1 if dy == 0 and dz == 0 else j0
+
+
 @njit(cache=True, parallel=True)
 def _candidates(cells, start, nx, ny, dim, reach, cap):
-    """The number of particles in the cell rows around each particle: room for its row."""
+    """The number of particles after each particle in the cell rows around it (its own row and
+    those ahead in the cell order): room for its row."""
     ry, rz = offsets(dim, reach)
     for i in prange(cells.shape[0]):
         k = 0
-        for dz in range(-rz, rz + 1):
-            for dy in range(-ry, ry + 1):
+        for dz in range(0, rz + 1):
+            for dy in range(-ry if dz > 0 else 0, ry + 1):
                 j0, j1 = row_range(cells[i], dy, dz, nx, ny, start, reach)
-                k += j1 - j0
+                k += j1 - _ahead(i, dy, dz, j0)
         cap[i] = k
 
 
 @njit(cache=True, parallel=True, fastmath=True)
-def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts):
-    """Row i is nbrs[offs[i]:offs[i] + counts[i]]; offs leaves room for every candidate, so the
-    fill writes every candidate into the next free slot and keeps it by moving on or not,
-    without a branch (about half the candidates are rejected, at random)."""
+def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahead):
+    """Row i is nbrs[offs[i]:offs[i] + counts[i]], its neighbours j > i in increasing order;
+    offs leaves room for every candidate, so the fill writes every candidate into the next free
+    slot and keeps it by moving on or not, without a branch (about half the candidates are
+    rejected, at random). ahead[i]: the last j listed minus i (0 for an empty row)."""
     ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         c = cells[i]
         k = offs[i]
-        for dz in range(-rz, rz + 1):
-            for dy in range(-ry, ry + 1):
+        for dz in range(0, rz + 1):
+            for dy in range(-ry if dz > 0 else 0, ry + 1):
                 j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
-                for j in range(j0, j1):
+                for j in range(_ahead(i, dy, dz, j0), j1):
                     a = xi0 - x[j, 0]
                     b = xi1 - x[j, 1]
                     e = xi2 - x[j, 2]
                     nbrs[k] = j
-                    k += (a * a + b * b + e * e < r2) & (j != i) & (fluid_i | (kind[j] == 0))
+                    k += (a * a + b * b + e * e < r2) & (fluid_i | (kind[j] == 0))
         counts[i] = k - offs[i]
+        ahead[i] = nbrs[k - 1] - i if k > offs[i] else 0
 
 
 @njit(cache=True, parallel=True)
@@ -86,8 +102,12 @@ MAX_BYTES = 512 * 2**20  # a larger list is not kept: the loops use cell rows in
 
 def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -> float:
     """About how many bytes the list of n particles on a lattice of spacing dp takes: each row
-    has room for the particles of 5^dim cells of side (1 + skin) radius / 2, with 20 % to grow."""
-    return 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
+    has room for the particles of half the 5^dim cells of side (1 + skin) radius / 2 around it
+    (those after it), with 20 % to grow."""
+    return 0.5 * 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
+
+
+MIN_CHUNK = 64  # the fewest particles in a chunk of rows (see VerletList.chunk)
 
 
 class VerletList:
@@ -101,6 +121,8 @@ class VerletList:
         self.builds = 0
         self._built_on = None  # the build positions the list was made from
         self.counts = np.zeros(0, dtype=np.int64)
+        self.chunk = MIN_CHUNK
+        self.colours = 1
 
     @property
     def reach(self) -> float:
@@ -121,10 +143,22 @@ class VerletList:
         if self.nbrs.shape[0] < offs[-1]:
             self.nbrs = np.empty(int(1.2 * offs[-1]), dtype=np.int32)  # room to grow without reallocating
         counts = np.empty(n, dtype=np.int64)
-        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts)
+        ahead = np.empty(n, dtype=np.int64)
+        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts, ahead)
         self.offs, self.counts = offs, counts
+        self._chunks(int(ahead.max()) if n else 0)
         self._built_on = x
         self.builds += 1
+
+    def _chunks(self, d: int) -> None:
+        """Chunks of rows for loops that add each pair to both particles: a chunk of `chunk`
+        rows from particle lo adds to particles lo .. lo + chunk - 1 + d, d the furthest any row
+        reaches ahead, so to its own chunk and the next colours - 1; chunks with indices
+        `colours` apart never write the same particle. About 3 chunks per reach ahead, so that a
+        colour has enough chunks to share among threads; depends on the list only, not on the
+        number of threads."""
+        self.chunk = max(MIN_CHUNK, -(-(d + 1) // 3))
+        self.colours = 1 + (self.chunk - 1 + d) // self.chunk
 
     def holds(self, x: np.ndarray, x_built: np.ndarray) -> bool:
         """True while no particle has moved more than skin / 2 x the support since the build
@@ -135,5 +169,5 @@ class VerletList:
         return _largest_shift2(x, x_built) <= limit * limit
 
     def pairs(self, i: int) -> np.ndarray:
-        """The listed neighbours of particle i (for tests and probes)."""
+        """The listed neighbours j > i of particle i (for tests)."""
         return self.nbrs[self.offs[i]: self.offs[i] + self.counts[i]]

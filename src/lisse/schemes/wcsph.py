@@ -15,8 +15,12 @@ too weak on a lattice at h = 1.5 dp (Poiseuille flow 1.5 % too fast). Wall parti
 boundary particles, Crespo et al. 2007) get only the continuity equation and no acceleration;
 fluid particles feel wall particles through the same pressure and viscous terms.
 
-The loop is one compiled, fused pass: each particle writes only its own rates (no races), in
-the fixed order of the sorted cells, so results do not depend on the number of threads.
+The loop is one compiled, fused pass. Over a Verlet list (the default where one is kept, see
+System) each pair's terms are computed once and added to both particles, the pressure and
+viscous forces as equal and opposite (so momentum is conserved pair by pair), in chunks of rows
+that never write the same particle at once (wcsph_rates_listed); over cell rows each particle
+sums its own rates (no races). Either way every particle's sums come in a fixed order, so results
+do not depend on the number of threads.
 It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| over approaching pairs
 (where the viscous term acts) for the time-step limit of Monaghan & Kos (1999).
 
@@ -27,7 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit, prange
+from numba import get_num_threads, njit, prange
 
 from ..boundaries.ghost import ghost_wall_state
 from ..boundaries.no_slip import apply_slip, no_slip_velocity
@@ -51,60 +55,79 @@ def particle_terms(p, rho, mass, pr, vol):
         vol[i] = mass[i] / rho[i]
 
 
+@njit(cache=True, inline="always")
+def _own(a, x, v, rho, pr, mass, vol, vw):
+    """What _pair reads of particle a, read once for all of a's pairs."""
+    return x[a, 0], x[a, 1], x[a, 2], v[a, 0], v[a, 1], v[a, 2], rho[a], pr[a], mass[a], vol[a], vw[a, 0], vw[a, 1], vw[a, 2]
+
+
 @njit(cache=True, inline="always", fastmath=_FASTMATH)
-def _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rhoi, pri, x, v, rho, mass, vol, kind, pr, vw, rep,
-          dim, kcode, prm):
-    """The terms of neighbour j in particle i's rates: (acceleration x, y, z, continuity sum,
-    diffusion sum, |mu_ij| / h), all 0 for a pair beyond the support. prm: the loop constants
-    (see wcsph_rates)."""
+def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
+    """The terms of the pair (a, b), a fluid and b fluid or wall, in the rates of both:
+    ((acceleration x, y, z, continuity sum, diffusion sum, |mu_ab| / h) of a, the same of b), all
+    0 for a pair beyond the support. A wall particle's acceleration and diffusion terms are left
+    unused (see _store). own_a: a's values (_own); prm: the loop constants (see wcsph_rates).
+
+    The pressure and viscous forces are equal and opposite (a_a = m_b F, a_b = -m_a F), the
+    continuity terms m_b v_ab . grad_a W_ab and m_a v_ab . grad_a W_ab share v_ab . grad W, and
+    the diffusion terms change sign with rho_b - rho_a + (rho0 / c0^2) g . r_ab."""
     fac_g, inv_h, h, r2max, eta2, eta2_lap, av, beta, dhc0, hyd, gx, gy, gz, nu, k_rep, inv_hr = prm
-    r0 = xi0 - x[j, 0]
+    xa0, xa1, xa2, va0, va1, va2, rho_a, pr_a, ma, vol_a, vwa0, vwa1, vwa2 = own_a
+    r0 = xa0 - x[b, 0]
     r1 = 0.0
     r2_ = 0.0
     rr = r0 * r0
     if dim >= 2:
-        r1 = xi1 - x[j, 1]
+        r1 = xa1 - x[b, 1]
         rr += r1 * r1
     if dim >= 3:
-        r2_ = xi2 - x[j, 2]
+        r2_ = xa2 - x[b, 2]
         rr += r2_ * r2_
     if rr >= r2max or rr < 1e-24 * r2max:
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    fij = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
-    vr = (vi0 - v[j, 0]) * r0
+        return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    fab = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
+    vr = (va0 - v[b, 0]) * r0
     if dim >= 2:
-        vr += (vi1 - v[j, 1]) * r1
+        vr += (va1 - v[b, 1]) * r1
     if dim >= 3:
-        vr += (vi2 - v[j, 2]) * r2_
-    mj = mass[j]
+        vr += (va2 - v[b, 2]) * r2_
+    mb = mass[b]
     # Artificial viscosity on approaching pairs, written without a branch (a mispredicted
     # branch per pair cost more than the arithmetic).
-    mu = min(vr, 0.0) / (rr + eta2)  # mu_ij / h, <= 0
+    mu = min(vr, 0.0) / (rr + eta2)  # mu_ab / h, <= 0
     visc = -av * mu + beta * h * h * mu * mu
-    fluid_j = kind[j] == 0
-    if fluid_i and not fluid_j and rep[j]:
+    fluid_b = kind[b] == 0
+    if not fluid_b and rep[b]:
         # a repulsive wall particle (boundaries/repulsive.py): its force and the artificial
-        # viscosity with rho_j = rho_i; no pressure, no continuity term
-        s = -mj * visc / rhoi * fij
-        s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mj / (mass[i] + mj)
-        return s * r0, s * r1, s * r2_, 0.0, 0.0, -mu
-    dr = mj * vr * fij
-    if not fluid_i:
-        return 0.0, 0.0, 0.0, dr, 0.0, -mu
-    dd = 0.0
-    if fluid_j and dhc0 > 0.0:
-        drh = rho[j] - rhoi + hyd * (gx * r0 + gy * r1 + gz * r2_)
-        dd = -2.0 * drh * fij * vol[j]
-    s = -mj * (pri + pr[j] + visc * 2.0 / (rhoi + rho[j])) * fij
-    a0 = s * r0
-    a1 = s * r1
-    a2 = s * r2_
-    if nu > 0.0:  # laminar viscosity (Morris et al. 1997)
-        lv = mj * nu * (rhoi + rho[j]) / (rhoi * rho[j]) * fij * rr / (rr + eta2_lap)
-        a0 += lv * (vi0 - vw[j, 0])
-        a1 += lv * (vi1 - vw[j, 1])
-        a2 += lv * (vi2 - vw[j, 2])
-    return a0, a1, a2, dr, dd, -mu
+        # viscosity with rho_b = rho_a on the fluid; no pressure, no continuity term, and the wall
+        # particle has no rates
+        s = -mb * visc / rho_a * fab
+        s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mb / (ma + mb)
+        return (s * r0, s * r1, s * r2_, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    rho_b = rho[b]
+    dvr = vr * fab
+    f = -(pr_a + pr[b] + visc * 2.0 / (rho_a + rho_b)) * fab
+    sa = mb * f
+    sb = -ma * f
+    a0, a1, a2 = sa * r0, sa * r1, sa * r2_
+    b0, b1, b2 = sb * r0, sb * r1, sb * r2_
+    dda = 0.0
+    ddb = 0.0
+    if fluid_b and dhc0 > 0.0:
+        drh = 2.0 * (rho_b - rho_a + hyd * (gx * r0 + gy * r1 + gz * r2_)) * fab
+        dda = -drh * vol[b]
+        ddb = drh * vol_a
+    if nu > 0.0:  # laminar viscosity (Morris et al. 1997), with vw the velocity a wall enters with
+        lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + eta2_lap)
+        la = mb * lv
+        lb = ma * lv
+        a0 += la * (va0 - vw[b, 0])
+        a1 += la * (va1 - vw[b, 1])
+        a2 += la * (va2 - vw[b, 2])
+        b0 += lb * (v[b, 0] - vwa0)
+        b1 += lb * (v[b, 1] - vwa1)
+        b2 += lb * (v[b, 2] - vwa2)
+    return (a0, a1, a2, mb * dvr, dda, -mu), (b0, b1, b2, ma * dvr, ddb, -mu)
 
 
 @njit(cache=True, inline="always")
@@ -131,6 +154,17 @@ def _add(sums, terms):
     """Running sums of a particle's pair terms (the last one, |mu|, a running maximum)."""
     return (sums[0] + terms[0], sums[1] + terms[1], sums[2] + terms[2], sums[3] + terms[3], sums[4] + terms[4],
             max(sums[5], terms[5]))
+
+
+@njit(cache=True, inline="always")
+def _add_to(work, i, terms):
+    """_add into row i of the work array."""
+    work[i, 0] += terms[0]
+    work[i, 1] += terms[1]
+    work[i, 2] += terms[2]
+    work[i, 3] += terms[3]
+    work[i, 4] += terms[4]
+    work[i, 5] = max(work[i, 5], terms[5])
 
 
 @njit(cache=True, inline="always")
@@ -173,43 +207,77 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
         fluid_i = kind[i] == 0
         sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         if fluid_i or not rep[i]:  # a repulsive wall particle has no rates
-            xi0, xi1, xi2, vi0, vi1, vi2 = x[i, 0], x[i, 1], x[i, 2], v[i, 0], v[i, 1], v[i, 2]
+            own_i = _own(i, x, v, rho, pr, mass, vol, vw)
             cell = cells[i]
             for dz in range(-rz, rz + 1):
                 for dy in range(-ry, ry + 1):
                     j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                     for j in range(j0, j1):
-                        if fluid_i or kind[j] == 0:  # wall-wall pairs do nothing
-                            sums = _add(sums, _pair(i, j, fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rho[i], pr[i], x, v,
-                                                    rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm))
+                        if fluid_i:
+                            sums = _add(sums, _pair(own_i, j, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)[0])
+                        elif kind[j] == 0:  # wall-wall pairs do nothing
+                            own_j = _own(j, x, v, rho, pr, mass, vol, vw)
+                            sums = _add(sums, _pair(own_j, i, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)[1])
         m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
     return mu_all, a2_all
 
 
+@njit(cache=True, inline="always", fastmath=_FASTMATH)
+def _listed_rows(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, dim, kcode, prm):
+    """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums in work."""
+    for i in range(lo, hi):
+        fluid_i = kind[i] == 0
+        own_i = _own(i, x, v, rho, pr, mass, vol, vw)
+        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        for k in range(offs[i], offs[i] + counts[i]):
+            j = nbrs[k]
+            if fluid_i:
+                ti, tj = _pair(own_i, j, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)
+            else:  # a wall particle lists fluid particles only
+                tj, ti = _pair(_own(j, x, v, rho, pr, mass, vol, vw), i, x, v, rho, mass, vol, kind, pr, vw, rep, dim,
+                               kcode, prm)
+            sums = _add(sums, ti)
+            _add_to(work, j, tj)
+        _add_to(work, i, sums)
+
+
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, dtag,
+def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, chunk, colours, threads, work, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                        acc, drho, mu_max):
-    """wcsph_rates over the pairs of a Verlet list (neighbours/verlet_list.py: row i is
-    nbrs[offs[i]:offs[i] + counts[i]], wall particles list only fluid) instead of cell rows; the
-    same terms in the same order of neighbours, so the same rates."""
+    """wcsph_rates over the pairs of a Verlet list that holds each pair once
+    (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i] + counts[i]], every j > i): each
+    pair's terms are computed once and added to both particles' sums in `work` (n, 6).
+
+    The rows are taken in chunks of `chunk` consecutive particles; a chunk adds to its own
+    particles and to those of at most the next `colours` - 1 chunks (the list's `ahead`), so the
+    chunks of one colour (index mod colours) run in parallel without two of them writing the same
+    particle, one colour after the other; within a colour, thread t of `threads` takes every
+    threads-th chunk (round robin: the costly rows lie together, at the bottom of a tank). Every
+    particle's sums thus come in a fixed order: the same rates for any number of threads, and the
+    same as over cell rows up to rounding."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     gx, gy, gz = g[0], g[1], g[2]
     prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
+    n = x.shape[0]
+    n_chunks = (n + chunk - 1) // chunk
+    for i in prange(n):
+        for f in range(6):
+            work[i, f] = 0.0
+    for colour in range(colours):
+        for t in prange(threads):  # thread t takes every threads-th chunk of the colour, round robin
+            for c in range(colour + t * colours, n_chunks, threads * colours):
+                _listed_rows(c * chunk, min(n, (c + 1) * chunk), x, v, rho, mass, vol, kind, pr, vw, rep, offs,
+                             counts, nbrs, work, dim, kcode, prm)
     mu_all = 0.0
     a2_all = 0.0
-    for i in prange(x.shape[0]):
+    for i in prange(n):
         fluid_i = kind[i] == 0
-        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-        if fluid_i or not rep[i]:
-            xi0, xi1, xi2, vi0, vi1, vi2 = x[i, 0], x[i, 1], x[i, 2], v[i, 0], v[i, 1], v[i, 2]
-            for k in range(offs[i], offs[i] + counts[i]):
-                sums = _add(sums, _pair(i, nbrs[k], fluid_i, xi0, xi1, xi2, vi0, vi1, vi2, rho[i], pr[i], x, v, rho,
-                                        mass, vol, kind, pr, vw, rep, dim, kcode, prm))
+        sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
         m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
@@ -294,6 +362,7 @@ class WCSPH:
             self.pr = np.zeros(n)
             self.vol = np.zeros(n)
             self.vw = np.zeros((n, 3))
+            self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
             self.no_rep = np.zeros(n, dtype=np.int8)
             self._n = n
 
@@ -341,7 +410,9 @@ class WCSPH:
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
             vl = cl.pairs
             self._largest = wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, vl.offs,
-                                               vl.counts, vl.nbrs, (0,) * dim, *terms)
+                                               vl.counts, vl.nbrs, vl.chunk, vl.colours, get_num_threads(), self.work,
+                                               (0,) * dim,
+                                               *terms)
         else:
             self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny,
                                         (0,) * dim, reach, *terms)
