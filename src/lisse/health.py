@@ -27,6 +27,18 @@ def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
         out[i] = f
 
 
+@njit(cache=True, parallel=True)
+def _count_bad(x, v, rho, kind, rho_lo, rho_hi):
+    """How many particles _bad_flags would flag (one pass, no array written)."""
+    n = 0
+    for i in prange(x.shape[0]):
+        ok = np.isfinite(rho[i]) and (kind[i] != 0 or rho_lo <= rho[i] <= rho_hi)
+        for d in range(3):
+            ok = ok and np.isfinite(x[i, d]) and np.isfinite(v[i, d])
+        n += 0 if ok else 1
+    return n
+
+
 CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite density",
           4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid)"}
 
@@ -34,8 +46,10 @@ CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite den
 def check(ps, rho0: float, bounds: tuple[float, float] | None = None) -> dict | None:
     """None if every particle is sound, else a report: cause and the first offending particles.
     bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid)."""
-    flags = np.empty(ps.n, dtype=np.int8)
     lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
+    if _count_bad(ps.x, ps.v, ps.rho, ps.kind, lo, hi) == 0:
+        return None
+    flags = np.empty(ps.n, dtype=np.int8)
     _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags)
     bad = np.nonzero(flags)[0]
     if len(bad) == 0:

@@ -8,7 +8,7 @@ time-stepping.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .boundaries import DynamicBoundary
 from .boundaries.no_slip import mirror_offsets
@@ -32,17 +32,15 @@ from .physics.viscosity import ArtificialViscosity, LaminarViscosity
 from .schemes.wcsph import WCSPH
 
 
-@njit(cache=True)
+@njit(cache=True, parallel=True)
 def count_outside(x, kind, lo, hi, dim):
     """Number of fluid particles outside the box [lo, hi]."""
     n = 0
-    for i in range(x.shape[0]):
-        if kind[i] != 0:
-            continue
+    for i in prange(x.shape[0]):
+        out = 0
         for d in range(dim):
-            if x[i, d] < lo[d] or x[i, d] > hi[d]:
-                n += 1
-                break
+            out |= (x[i, d] < lo[d]) | (x[i, d] > hi[d])
+        n += out & (kind[i] == 0)
     return n
 
 

@@ -103,18 +103,21 @@ def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
         # particle has no rates
         s = -mb * visc / rho_a * fab
         s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mb / (ma + mb)
-        return (s * r0, s * r1, s * r2_, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        return (s * r0, s * r1, s * r2_ if dim >= 3 else 0.0, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     rho_b = rho[b]
     dvr = vr * fab
     f = -(pr_a + pr[b] + visc * 2.0 / (rho_a + rho_b)) * fab
     sa = mb * f
     sb = -ma * f
-    a0, a1, a2 = sa * r0, sa * r1, sa * r2_
-    b0, b1, b2 = sb * r0, sb * r1, sb * r2_
+    a0, a1 = sa * r0, sa * r1
+    b0, b1 = sb * r0, sb * r1
+    a2 = sa * r2_ if dim >= 3 else 0.0  # (x * 0 is not folded away without 'nnan')
+    b2 = sb * r2_ if dim >= 3 else 0.0
     dda = 0.0
     ddb = 0.0
     if fluid_b and dhc0 > 0.0:
-        drh = 2.0 * (rho_b - rho_a + hyd * (gx * r0 + gy * r1 + gz * r2_)) * fab
+        gr = gx * r0 + gy * r1 + (gz * r2_ if dim >= 3 else 0.0)
+        drh = 2.0 * (rho_b - rho_a + hyd * gr) * fab
         dda = -drh * vol[b]
         ddb = drh * vol_a
     if nu > 0.0:  # laminar viscosity (Morris et al. 1997), with vw the velocity a wall enters with
