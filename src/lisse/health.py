@@ -12,6 +12,8 @@ from numba import njit, prange
 
 @njit(cache=True, parallel=True)
 def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
+    """Flag each particle's first fault into out (0: sound); return how many are flagged."""
+    n = 0
     for i in prange(x.shape[0]):
         f = 0
         for d in range(3):
@@ -25,17 +27,7 @@ def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
             elif kind[i] == 0 and (rho[i] < rho_lo or rho[i] > rho_hi):
                 f = 4
         out[i] = f
-
-
-@njit(cache=True, parallel=True)
-def _count_bad(x, v, rho, kind, rho_lo, rho_hi):
-    """How many particles _bad_flags would flag (one pass, no array written)."""
-    n = 0
-    for i in prange(x.shape[0]):
-        ok = np.isfinite(rho[i]) and (kind[i] != 0 or rho_lo <= rho[i] <= rho_hi)
-        for d in range(3):
-            ok = ok and np.isfinite(x[i, d]) and np.isfinite(v[i, d])
-        n += 0 if ok else 1
+        n += f != 0
     return n
 
 
@@ -47,13 +39,10 @@ def check(ps, rho0: float, bounds: tuple[float, float] | None = None) -> dict | 
     """None if every particle is sound, else a report: cause and the first offending particles.
     bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid)."""
     lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
-    if _count_bad(ps.x, ps.v, ps.rho, ps.kind, lo, hi) == 0:
-        return None
     flags = np.empty(ps.n, dtype=np.int8)
-    _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags)
-    bad = np.nonzero(flags)[0]
-    if len(bad) == 0:
+    if _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
         return None
+    bad = np.nonzero(flags)[0]
     first = bad[:10]
     return {
         "cause": CAUSES[int(flags[bad[0]])],

@@ -13,8 +13,8 @@ Why: the cell rows a 2D search reads hold about 2.5 times the particles within t
 and testing those candidates, with a branch that mispredicts about half the time, was about a
 third of the WCSPH loop. The skin trades the list's length against how often it is built;
 measured on the dam break at dp = 0.0175 m (1 thread, CPU time per step over the first 0.6 s
-and 1.2 s, rates plus builds, with a list of both directions of each pair): skin 0.02 5.7 ms, 0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5,
-0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
+and 1.2 s, rates plus builds, with a list of both directions of each pair): skin 0.02 5.7 ms,
+0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5, 0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
 about 1.05 times the pairs within the support and is built every 4 to 6 steps.
 
 The cell list stays valid between builds for any search of radius up to the support: its cells
