@@ -7,7 +7,7 @@ import pytest
 
 import lisse
 from lisse.neighbours import CellList, Grid, all_pairs
-from lisse.neighbours.verlet_list import VerletList
+from lisse.neighbours.verlet_list import VerletList, block_count
 from lisse.simulation import Simulation
 
 
@@ -36,6 +36,27 @@ def test_lists_all_pairs_within_reach_but_wall_wall(dim, n):
     vl, _, _, pairs = listed(x3, kind, radius, dim)
     expected = {frozenset((i, j)) for i, j in all_pairs(x, vl.reach) if kind[i] == 0 or kind[j] == 0}
     assert pairs == expected
+
+
+
+@pytest.mark.parametrize("dim,n", [(1, 300), (2, 3000), (3, 2000)])
+def test_blocks_share_the_pairs_evenly_and_spill_no_further_than_said(dim, n):
+    rng = np.random.default_rng(11 + dim)
+    x3 = np.zeros((n, 3))
+    x3[:, :dim] = rng.random((n, dim))
+    kind = (rng.random(n) < 0.2).astype(np.int8)
+    vl, _, _, _ = listed(x3, kind, 0.1 if dim > 1 else 0.02, dim)
+    b = vl.bounds
+    assert b[0] == 0 and b[-1] == n and (np.diff(b) > 0).all() and len(b) - 1 <= block_count()
+    assert len(b) - 1 == block_count()  # rows enough for every block
+    per = np.add.reduceat(vl.counts, b[:-1])
+    # cut at the quantiles of the pairs: each block within one row's pairs of an even share
+    assert np.abs(per - per.sum() / (len(b) - 1)).max() <= vl.counts.max()
+    for k in range(len(b) - 1):
+        lo, hi = b[k], b[k + 1]
+        last = max((int(vl.pairs(i).max()) for i in range(lo, hi) if vl.counts[i]), default=-1)
+        assert vl.spill[k] == max(last + 1 - hi, 0)  # exactly how far the block's pairs reach past it
+    assert vl.spill.max() > np.diff(b).min()  # some block's pairs reach past the next block
 
 
 def test_complete_after_moves_within_half_the_skin_and_refused_beyond():
@@ -68,7 +89,8 @@ def test_wcsph_rates_over_the_list_equal_the_rates_over_cell_rows_for_any_thread
     sim.run(None)  # a collapsing column: particles out of lattice order, walls and fluid mixed
     s = sim.system
     assert s.pairs is not None and 0 < s.pairs.builds < sim.step  # kept for several steps
-    assert s.pairs.colours > 1 and s.pairs.chunk * s.pairs.colours < s.particles.n  # chunks run side by side
+    b = s.pairs.bounds  # blocks side by side, some with pairs reaching past the next block
+    assert len(b) > 3 and s.pairs.spill.max() > np.diff(b).min()
     s.sort()
     cl = s.cell_list
     listed = {}

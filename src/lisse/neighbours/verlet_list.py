@@ -6,7 +6,7 @@ Each pair is listed once: particle i lists the particles j > i (in the sorted or
 long as no particle has moved more than half the skin since then, every pair now within the
 support is on the list, and the pair loops test the distance of the listed pairs only. The list is
 rebuilt (and the particles sorted by cell again) when a particle has moved further. A loop over
-the list computes each pair's terms once and adds them to both particles; `chunk` and `colours`
+the list computes each pair's terms once and adds them to both particles; `bounds` and `spill`
 say how its rows can be shared among threads without two threads writing the same particle.
 
 Why: the cell rows a 2D search reads hold about 2.5 times the particles within the support,
@@ -29,10 +29,18 @@ filled in one branch-free pass, with no counting pass first), int32 indices: abo
 Listing each pair once halves the list and the pair terms computed: the WCSPH rates of the dam
 break (dp = 0.0175 m, t = 0.3 s, 8,055 particles, 1 thread, best of 5 x 100) took 1.56-1.67 ms
 against 2.37-2.53 ms over a list of both directions (97,559 pairs against 195,118).
+
+Sharing among threads: the rows are cut into blocks of equal pairs (`bounds`), and `spill[b]`
+says how many particles past its end block b's rows reach. Blocks of equal pairs, all side by
+side, replaced chunks of equal rows taken in rounds ("colours") of chunks that could not write
+the same particle: the rounds left a thread idle whenever its share of a round's chunks held
+fewer pairs (92 % of the even share in the dam break at t = 0.3 s); the rates took 0.91-1.0 x
+the time on 2 threads (in-process A/B, median of per-round ratios, four repeats).
 """
 from __future__ import annotations
 
 import numpy as np
+import numba
 from numba import njit, prange
 
 from .cell_list import CellList, offsets, row_range
@@ -107,7 +115,13 @@ def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -
     return 0.5 * 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
 
 
-MIN_CHUNK = 64  # the fewest particles in a chunk of rows (see VerletList.chunk)
+
+
+def block_count() -> int:
+    """How many blocks of rows the list is cut into (VerletList.bounds): 16, or the next multiple
+    of 16 at or above the machine's largest thread count, so that every thread has blocks to take.
+    It does not depend on the number of threads a run uses, so neither do the sums."""
+    return 16 * -(-max(int(numba.config.NUMBA_NUM_THREADS), 1) // 16)
 
 
 class VerletList:
@@ -121,8 +135,8 @@ class VerletList:
         self.builds = 0
         self._built_on = None  # the build positions the list was made from
         self.counts = np.zeros(0, dtype=np.int64)
-        self.chunk = MIN_CHUNK
-        self.colours = 1
+        self.bounds = np.zeros(2, dtype=np.int64)
+        self.spill = np.zeros(1, dtype=np.int64)
 
     @property
     def reach(self) -> float:
@@ -146,19 +160,29 @@ class VerletList:
         ahead = np.empty(n, dtype=np.int64)
         _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts, ahead)
         self.offs, self.counts = offs, counts
-        self._chunks(int(ahead.max()) if n else 0)
+        self._blocks(counts, ahead)
         self._built_on = x
         self.builds += 1
 
-    def _chunks(self, d: int) -> None:
-        """Chunks of rows for loops that add each pair to both particles: a chunk of `chunk`
-        rows from particle lo adds to particles lo .. lo + chunk - 1 + d, d the furthest any row
-        reaches ahead, so to its own chunk and the next colours - 1; chunks with indices
-        `colours` apart never write the same particle. About 3 chunks per reach ahead, so that a
-        colour has enough chunks to share among threads; depends on the list only, not on the
-        number of threads."""
-        self.chunk = max(MIN_CHUNK, -(-(d + 1) // 3))
-        self.colours = 1 + (self.chunk - 1 + d) // self.chunk
+    def _blocks(self, counts: np.ndarray, ahead: np.ndarray) -> None:
+        """Cut the rows into blocks of consecutive particles holding about the same number of
+        pairs (block b: rows bounds[b] .. bounds[b + 1] - 1; at most block_count() blocks, fewer
+        where rows are few). A loop that adds each pair to both particles writes, from block b,
+        to the block's own particles and to the spill[b] particles after it (its rows reach no
+        further ahead), so the blocks can run side by side, each keeping what it adds beyond its
+        end apart until all are done. Equal pairs give each thread about the same work."""
+        n = counts.shape[0]
+        c = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(counts, out=c[1:])
+        nb = block_count()
+        cuts = np.searchsorted(c, c[-1] * np.arange(1, nb) / nb)
+        self.bounds = np.unique(np.concatenate(([0], cuts, [n]))).astype(np.int64)
+        if n == 0:
+            self.spill = np.zeros(0, dtype=np.int64)
+            return
+        last = np.arange(n) + ahead  # the last particle each row writes to
+        hi = self.bounds[1:]
+        self.spill = np.maximum(np.maximum.reduceat(last, self.bounds[:-1]) + 1 - hi, 0)
 
     def holds(self, x: np.ndarray, x_built: np.ndarray) -> bool:
         """True while no particle has moved more than skin / 2 x the support since the build

@@ -17,8 +17,8 @@ fluid particles feel wall particles through the same pressure and viscous terms.
 
 The loop is one compiled, fused pass. Over a Verlet list (the default where one is kept, see
 System) each pair's terms are computed once and added to both particles, the pressure and
-viscous forces as equal and opposite (so momentum is conserved pair by pair), in chunks of rows
-that never write the same particle at once (wcsph_rates_listed); over cell rows each particle
+viscous forces as equal and opposite (so momentum is conserved pair by pair), in blocks of rows
+side by side, each keeping apart what it adds beyond its end (wcsph_rates_listed); over cell rows each particle
 sums its own rates (no races). Either way every particle's sums come in a fixed order, so results
 do not depend on the number of threads.
 It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| over approaching pairs
@@ -31,7 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import get_num_threads, njit, prange
+from numba import njit, prange
 
 from ..boundaries.ghost import ghost_wall_state
 from ..boundaries.no_slip import apply_slip, no_slip_velocity
@@ -228,8 +228,9 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
 
 
 @njit(cache=True, inline="always", fastmath=_FASTMATH)
-def _listed_rows(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, dim, kcode, prm):
-    """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums in work."""
+def _listed_block(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, spill, dim, kcode, prm):
+    """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums: to work for
+    particles below hi, to spill (row j - hi) for those after the block."""
     for i in range(lo, hi):
         fluid_i = kind[i] == 0
         own_i = _own(i, x, v, rho, pr, mass, vol, vw)
@@ -242,48 +243,61 @@ def _listed_rows(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, 
                 tj, ti = _pair(_own(j, x, v, rho, pr, mass, vol, vw), i, x, v, rho, mass, vol, kind, pr, vw, rep, dim,
                                kcode, prm)
             sums = _add(sums, ti)
-            _add_to(work, j, tj)
+            if j < hi:
+                _add_to(work, j, tj)
+            else:
+                _add_to(spill, j - hi, tj)
         _add_to(work, i, sums)
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, chunk, colours, threads, work, dtag,
+def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, bounds, reach, work, spill, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                        acc, drho, mu_max):
     """wcsph_rates over the pairs of a Verlet list that holds each pair once
     (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i] + counts[i]], every j > i): each
-    pair's terms are computed once and added to both particles' sums in `work` (n, 6).
+    pair's terms are computed once and added to both particles' sums.
 
-    The rows are taken in chunks of `chunk` consecutive particles; a chunk adds to its own
-    particles and to those of at most the next `colours` - 1 chunks (the list's `ahead`), so the
-    chunks of one colour (index mod colours) run in parallel without two of them writing the same
-    particle, one colour after the other; within a colour, thread t of `threads` takes every
-    threads-th chunk (round robin: the costly rows lie together, at the bottom of a tank). Every
-    particle's sums thus come in a fixed order: the same rates for any number of threads, and the
-    same as over cell rows up to rounding."""
+    The rows are taken in blocks of consecutive particles (block b: rows bounds[b] ..
+    bounds[b + 1] - 1, about the same number of pairs each), all side by side: a block adds to
+    its own particles' sums in `work` (n, 6), which no other block writes, and keeps what it adds
+    to the reach[b] particles after its end in spill[b] (n_blocks, >= max reach, 6); then each
+    block takes in the spills that reach into it, the nearest block's last. Every particle's sums
+    thus come in a fixed order: the same rates for any number of threads, and the same as over
+    cell rows up to rounding."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     gx, gy, gz = g[0], g[1], g[2]
     prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
-    n = x.shape[0]
-    n_chunks = (n + chunk - 1) // chunk
-    for i in prange(n):
-        for f in range(6):
-            work[i, f] = 0.0
-    for colour in range(colours):
-        for t in prange(threads):  # thread t takes every threads-th chunk of the colour, round robin
-            for c in range(colour + t * colours, n_chunks, threads * colours):
-                _listed_rows(c * chunk, min(n, (c + 1) * chunk), x, v, rho, mass, vol, kind, pr, vw, rep, offs,
-                             counts, nbrs, work, dim, kcode, prm)
+    nb = bounds.shape[0] - 1
+    for b in prange(nb):
+        lo, hi = bounds[b], bounds[b + 1]
+        sp = spill[b]
+        for i in range(lo, hi):
+            for f in range(6):
+                work[i, f] = 0.0
+        for k in range(reach[b]):
+            for f in range(6):
+                sp[k, f] = 0.0
+        _listed_block(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, sp, dim, kcode, prm)
     mu_all = 0.0
     a2_all = 0.0
-    for i in prange(n):
-        fluid_i = kind[i] == 0
-        sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
-        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-        mu_all = max(mu_all, m)
-        a2_all = max(a2_all, a2)
+    for b in prange(nb):
+        lo, hi = bounds[b], bounds[b + 1]
+        e = b - 1
+        while e >= 0 and bounds[e + 1] + spill.shape[1] > lo:  # earlier blocks whose spill may reach in
+            end = bounds[e + 1]
+            for j in range(max(lo, end), min(hi, end + reach[e])):
+                k = j - end
+                _add_to(work, j, (spill[e, k, 0], spill[e, k, 1], spill[e, k, 2], spill[e, k, 3], spill[e, k, 4],
+                                  spill[e, k, 5]))
+            e -= 1
+        for i in range(lo, hi):
+            sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
+            m, a2 = _store(i, kind[i] == 0, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+            mu_all = max(mu_all, m)
+            a2_all = max(a2_all, a2)
     return mu_all, a2_all
 
 
@@ -366,6 +380,7 @@ class WCSPH:
             self.vol = np.zeros(n)
             self.vw = np.zeros((n, 3))
             self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
+            self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
             self.no_rep = np.zeros(n, dtype=np.int8)
             self._n = n
 
@@ -412,10 +427,12 @@ class WCSPH:
                  not isinstance(self.density, Summation), nu, vw, *self.repulsion(ps), self.acc, self.drho, self.mu_max)
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
             vl = cl.pairs
+            nb, d = vl.bounds.shape[0] - 1, int(vl.spill.max(initial=1))
+            if self.spill.shape[0] != nb or self.spill.shape[1] < d:
+                self.spill = np.zeros((nb, int(1.2 * d) + 1, 6))  # room to grow between builds
             self._largest = wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, vl.offs,
-                                               vl.counts, vl.nbrs, vl.chunk, vl.colours, get_num_threads(), self.work,
-                                               (0,) * dim,
-                                               *terms)
+                                               vl.counts, vl.nbrs, vl.bounds, vl.spill, self.work, self.spill,
+                                               (0,) * dim, *terms)
         else:
             self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny,
                                         (0,) * dim, reach, *terms)
