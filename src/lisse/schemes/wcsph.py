@@ -47,51 +47,78 @@ from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
 
 
+# Columns of the packed rows the pair loops read (particle_terms): in 1D and 2D a neighbour's
+# values lie in one 64-byte cache line (the rows are 128 bytes, aligned), in 3D in two.
+X0, X1, V0, V1, RHO, PR, M, VOL, X2, V2 = range(10)
+PACKED = 16
+
+
+def packed_rows(n: int) -> np.ndarray:
+    """An (n, PACKED) float array whose rows start on 64-byte boundaries."""
+    buf = np.zeros(n * PACKED + 8)
+    k = (-buf.ctypes.data % 64) // 8
+    return buf[k: k + n * PACKED].reshape(n, PACKED)
+
+
 @njit(cache=True, parallel=True)
-def particle_terms(p, rho, mass, pr, vol):
-    """Per-particle factors of the pair terms: p / rho^2 [Pa m^6/kg^2] and volume m / rho [m^d]."""
+def particle_terms(x, v, p, rho, mass, P):
+    """Pack what the pair loops read of each particle into its row of P: position [m], velocity
+    [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d] (columns
+    X0 .. V2). One row per neighbour instead of seven arrays: fewer cache lines a pair reads
+    (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the time on 2 threads, 0.99-1.10 x on
+    1; in-process A/B, median of per-round ratios)."""
     for i in prange(p.shape[0]):
-        pr[i] = p[i] / (rho[i] * rho[i])
-        vol[i] = mass[i] / rho[i]
+        P[i, X0] = x[i, 0]
+        P[i, X1] = x[i, 1]
+        P[i, X2] = x[i, 2]
+        P[i, V0] = v[i, 0]
+        P[i, V1] = v[i, 1]
+        P[i, V2] = v[i, 2]
+        P[i, RHO] = rho[i]
+        P[i, PR] = p[i] / (rho[i] * rho[i])
+        P[i, M] = mass[i]
+        P[i, VOL] = mass[i] / rho[i]
 
 
 @njit(cache=True, inline="always")
-def _own(a, x, v, rho, pr, mass, vol, vw):
+def _own(a, P, vw):
     """What _pair reads of particle a, read once for all of a's pairs."""
-    return x[a, 0], x[a, 1], x[a, 2], v[a, 0], v[a, 1], v[a, 2], rho[a], pr[a], mass[a], vol[a], vw[a, 0], vw[a, 1], vw[a, 2]
+    return (P[a, X0], P[a, X1], P[a, X2], P[a, V0], P[a, V1], P[a, V2], P[a, RHO], P[a, PR], P[a, M], P[a, VOL],
+            vw[a, 0], vw[a, 1], vw[a, 2])
 
 
 @njit(cache=True, inline="always", fastmath=_FASTMATH)
-def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
+def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     """The terms of the pair (a, b), a fluid and b fluid or wall, in the rates of both:
     ((acceleration x, y, z, continuity sum, diffusion sum, |mu_ab| / h) of a, the same of b), all
     0 for a pair beyond the support. A wall particle's acceleration and diffusion terms are left
-    unused (see _store). own_a: a's values (_own); prm: the loop constants (see wcsph_rates).
+    unused (see _store). own_a: a's values (_own); P: the packed rows (particle_terms); prm: the
+    loop constants (see wcsph_rates).
 
     The pressure and viscous forces are equal and opposite (a_a = m_b F, a_b = -m_a F), the
     continuity terms m_b v_ab . grad_a W_ab and m_a v_ab . grad_a W_ab share v_ab . grad W, and
     the diffusion terms change sign with rho_b - rho_a + (rho0 / c0^2) g . r_ab."""
     fac_g, inv_h, h, r2max, eta2, eta2_lap, av, beta, dhc0, hyd, gx, gy, gz, nu, k_rep, inv_hr = prm
     xa0, xa1, xa2, va0, va1, va2, rho_a, pr_a, ma, vol_a, vwa0, vwa1, vwa2 = own_a
-    r0 = xa0 - x[b, 0]
+    r0 = xa0 - P[b, X0]
     r1 = 0.0
     r2_ = 0.0
     rr = r0 * r0
     if dim >= 2:
-        r1 = xa1 - x[b, 1]
+        r1 = xa1 - P[b, X1]
         rr += r1 * r1
     if dim >= 3:
-        r2_ = xa2 - x[b, 2]
+        r2_ = xa2 - P[b, X2]
         rr += r2_ * r2_
     if rr >= r2max or rr < 1e-24 * r2max:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     fab = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
-    vr = (va0 - v[b, 0]) * r0
+    vr = (va0 - P[b, V0]) * r0
     if dim >= 2:
-        vr += (va1 - v[b, 1]) * r1
+        vr += (va1 - P[b, V1]) * r1
     if dim >= 3:
-        vr += (va2 - v[b, 2]) * r2_
-    mb = mass[b]
+        vr += (va2 - P[b, V2]) * r2_
+    mb = P[b, M]
     # Artificial viscosity on approaching pairs, written without a branch (a mispredicted
     # branch per pair cost more than the arithmetic).
     mu = min(vr, 0.0) / (rr + eta2)  # mu_ab / h, <= 0
@@ -104,9 +131,9 @@ def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
         s = -mb * visc / rho_a * fab
         s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mb / (ma + mb)
         return (s * r0, s * r1, s * r2_ if dim >= 3 else 0.0, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    rho_b = rho[b]
+    rho_b = P[b, RHO]
     dvr = vr * fab
-    f = -(pr_a + pr[b] + visc * 2.0 / (rho_a + rho_b)) * fab
+    f = -(pr_a + P[b, PR] + visc * 2.0 / (rho_a + rho_b)) * fab
     sa = mb * f
     sb = -ma * f
     a0, a1 = sa * r0, sa * r1
@@ -118,7 +145,7 @@ def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
     if fluid_b and dhc0 > 0.0:
         gr = gx * r0 + gy * r1 + (gz * r2_ if dim >= 3 else 0.0)
         drh = 2.0 * (rho_b - rho_a + hyd * gr) * fab
-        dda = -drh * vol[b]
+        dda = -drh * P[b, VOL]
         ddb = drh * vol_a
     if nu > 0.0:  # laminar viscosity (Morris et al. 1997), with vw the velocity a wall enters with
         lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + eta2_lap)
@@ -127,9 +154,9 @@ def _pair(own_a, b, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm):
         a0 += la * (va0 - vw[b, 0])
         a1 += la * (va1 - vw[b, 1])
         a2 += la * (va2 - vw[b, 2])
-        b0 += lb * (v[b, 0] - vwa0)
-        b1 += lb * (v[b, 1] - vwa1)
-        b2 += lb * (v[b, 2] - vwa2)
+        b0 += lb * (P[b, V0] - vwa0)
+        b1 += lb * (P[b, V1] - vwa1)
+        b2 += lb * (P[b, V2] - vwa2)
     return (a0, a1, a2, mb * dvr, dda, -mu), (b0, b1, b2, ma * dvr, ddb, -mu)
 
 
@@ -179,7 +206,7 @@ def _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep,
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reach,
+def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
                 alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                 acc, drho, mu_max):
@@ -189,7 +216,7 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
 
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
     (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
-    pr = p / rho^2, vol = m / rho (see particle_terms). The artificial viscosity uses c0 for
+    P: the packed rows of particle_terms (x, v, rho, p / rho^2, m, m / rho). The artificial viscosity uses c0 for
     the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
     approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
     diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
@@ -206,21 +233,21 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
     prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     mu_all = 0.0
     a2_all = 0.0
-    for i in prange(x.shape[0]):
+    for i in prange(P.shape[0]):
         fluid_i = kind[i] == 0
         sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         if fluid_i or not rep[i]:  # a repulsive wall particle has no rates
-            own_i = _own(i, x, v, rho, pr, mass, vol, vw)
+            own_i = _own(i, P, vw)
             cell = cells[i]
             for dz in range(-rz, rz + 1):
                 for dy in range(-ry, ry + 1):
                     j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                     for j in range(j0, j1):
                         if fluid_i:
-                            sums = _add(sums, _pair(own_i, j, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)[0])
+                            sums = _add(sums, _pair(own_i, j, P, kind, vw, rep, dim, kcode, prm)[0])
                         elif kind[j] == 0:  # wall-wall pairs do nothing
-                            own_j = _own(j, x, v, rho, pr, mass, vol, vw)
-                            sums = _add(sums, _pair(own_j, i, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)[1])
+                            own_j = _own(j, P, vw)
+                            sums = _add(sums, _pair(own_j, i, P, kind, vw, rep, dim, kcode, prm)[1])
         m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
@@ -228,20 +255,19 @@ def wcsph_rates(x, v, rho, mass, vol, kind, pr, cells, start, nx, ny, dtag, reac
 
 
 @njit(cache=True, inline="always", fastmath=_FASTMATH)
-def _listed_block(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, spill, dim, kcode, prm):
+def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, dim, kcode, prm):
     """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums: to work for
     particles below hi, to spill (row j - hi) for those after the block."""
     for i in range(lo, hi):
         fluid_i = kind[i] == 0
-        own_i = _own(i, x, v, rho, pr, mass, vol, vw)
+        own_i = _own(i, P, vw)
         sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         for k in range(offs[i], offs[i] + counts[i]):
             j = nbrs[k]
             if fluid_i:
-                ti, tj = _pair(own_i, j, x, v, rho, mass, vol, kind, pr, vw, rep, dim, kcode, prm)
+                ti, tj = _pair(own_i, j, P, kind, vw, rep, dim, kcode, prm)
             else:  # a wall particle lists fluid particles only
-                tj, ti = _pair(_own(j, x, v, rho, pr, mass, vol, vw), i, x, v, rho, mass, vol, kind, pr, vw, rep, dim,
-                               kcode, prm)
+                tj, ti = _pair(_own(j, P, vw), i, P, kind, vw, rep, dim, kcode, prm)
             sums = _add(sums, ti)
             if j < hi:
                 _add_to(work, j, tj)
@@ -251,7 +277,7 @@ def _listed_block(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts,
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, bounds, reach, work, spill, dtag,
+def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                        acc, drho, mu_max):
@@ -280,7 +306,7 @@ def wcsph_rates_listed(x, v, rho, mass, vol, kind, pr, offs, counts, nbrs, bound
         for k in range(reach[b]):
             for f in range(6):
                 sp[k, f] = 0.0
-        _listed_block(lo, hi, x, v, rho, mass, vol, kind, pr, vw, rep, offs, counts, nbrs, work, sp, dim, kcode, prm)
+        _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, sp, dim, kcode, prm)
     mu_all = 0.0
     a2_all = 0.0
     for b in prange(nb):
@@ -376,8 +402,7 @@ class WCSPH:
             self.acc = np.zeros((n, 3))
             self.drho = np.zeros(n)
             self.mu_max = np.zeros(n)
-            self.pr = np.zeros(n)
-            self.vol = np.zeros(n)
+            self.packed = packed_rows(n)  # what the pair loops read of each particle (particle_terms)
             self.vw = np.zeros((n, 3))
             self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
@@ -409,7 +434,7 @@ class WCSPH:
                              reach, self._ktag, inv_h, r2max, self.gravity, e.rho0, e.b, e.gamma, e.background)
             if sync is not None:
                 sync(self.p, ps.rho)
-        particle_terms(self.p, ps.rho, ps.mass, self.pr, self.vol)
+        particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
         nu = self.laminar.nu if self.laminar is not None else 0.0
         vw = ps.v
         if nu > 0.0:
@@ -430,12 +455,10 @@ class WCSPH:
             nb, d = vl.bounds.shape[0] - 1, int(vl.spill.max(initial=1))
             if self.spill.shape[0] != nb or self.spill.shape[1] < d:
                 self.spill = np.zeros((nb, int(1.2 * d) + 1, 6))  # room to grow between builds
-            self._largest = wcsph_rates_listed(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, vl.offs,
-                                               vl.counts, vl.nbrs, vl.bounds, vl.spill, self.work, self.spill,
-                                               (0,) * dim, *terms)
+            self._largest = wcsph_rates_listed(self.packed, ps.kind, vl.offs, vl.counts, vl.nbrs, vl.bounds, vl.spill,
+                                               self.work, self.spill, (0,) * dim, *terms)
         else:
-            self._largest = wcsph_rates(ps.x, ps.v, ps.rho, ps.mass, self.vol, ps.kind, self.pr, cells, start, nx, ny,
-                                        (0,) * dim, reach, *terms)
+            self._largest = wcsph_rates(self.packed, ps.kind, cells, start, nx, ny, (0,) * dim, reach, *terms)
         if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
             self.drho[ps.ghost.astype(np.bool_)] = 0.0
         return self.acc, self.drho
