@@ -1,0 +1,118 @@
+"""Paired comparison of two revisions on the whole dam break, for a machine whose speed drifts.
+
+    python benchmarks/paired_ab.py 8fea61a HEAD              # 2 threads, the full 1.5 s
+    python benchmarks/paired_ab.py main WORKTREE --threads 1 --t-end 0.5
+
+Separate full runs of two revisions, one after the other, compare the machine's speed at two
+times as much as the code: on a virtual machine whose host speed changes by 1.5x within the hour
+(at 0 % reported steal), alternating full runs of a minute each did not show a 5 % change. Here
+two processes, one per revision (`git archive REV src`, or WORKTREE for the working tree), each
+build the built-in dam break and advance it in turns of --chunk steps (default 200), so both see
+the same machine within seconds and over the same stretch of the flow. Printed: each revision's
+time per step and per particle-step over the whole run, the ratio of the totals (B / A) and the
+median and quartiles of the per-turn ratios. Only the time loop's compute is timed (no output,
+no probes, no health check). The first turn of each process compiles (or loads the on-disk cache
+of its copy) and is not counted.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+CHILD = r"""
+import json, sys, time
+import numba
+import lisse
+from lisse.simulation import Simulation
+threads, t_end = int(sys.argv[1]), float(sys.argv[2])
+numba.set_num_threads(threads)
+sim = Simulation(lisse.builtin_case('dam-break', t_end=t_end))
+s = sim.system
+n_all = s.n_fluid0 + s.n_wall
+t = 0.0
+for line in sys.stdin:
+    k = int(line)
+    t0 = time.perf_counter()
+    steps = 0
+    while steps < k and t < t_end * (1 - 1e-12):
+        s.begin_step()
+        t += sim.integrator.step(s, t, t_end - t)
+        steps += 1
+    print(json.dumps({'s': time.perf_counter() - t0, 'steps': steps, 't': t, 'n': n_all, 'from': lisse.__file__}),
+          flush=True)
+"""
+
+
+def source_tree(rev: str, root: Path, tmp: Path) -> Path:
+    """The src folder of revision `rev` (WORKTREE: the working tree as it is)."""
+    if rev == "WORKTREE":
+        return root / "src"
+    out = tmp / rev.replace("/", "_")
+    out.mkdir()
+    archive = subprocess.run(["git", "-C", str(root), "archive", rev, "src"], check=True, capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
+    return out / "src"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("a", help="revision A (the reference), or WORKTREE")
+    ap.add_argument("b", help="revision B, or WORKTREE")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--t-end", type=float, default=1.5, help="simulated time [s] (default 1.5, the whole case)")
+    ap.add_argument("--chunk", type=int, default=200, help="steps per turn (default 200)")
+    args = ap.parse_args(argv)
+    root = Path(__file__).resolve().parent.parent
+    with tempfile.TemporaryDirectory() as tmp:
+        procs = {}
+        for rev in (args.a, args.b):
+            env = dict(os.environ, PYTHONPATH=str(source_tree(rev, root, Path(tmp))))
+            procs[rev] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end)], env=env,
+                                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+
+        def turn(rev, k):
+            p = procs[rev]
+            p.stdin.write(f"{k}\n")
+            p.stdin.flush()
+            return json.loads(p.stdout.readline())
+
+        for rev in procs:  # compile, or load the cache: not counted
+            where = turn(rev, 1)["from"]
+            if rev != "WORKTREE" and not where.startswith(tmp):  # an installed lisse shadowed the copy
+                raise SystemExit(f"paired_ab: revision {rev} ran the lisse at {where}, not its copy")
+        total = {rev: 0.0 for rev in procs}
+        steps = {rev: 0 for rev in procs}
+        ratios = []
+        done = False
+        while not done:
+            r = {rev: turn(rev, args.chunk) for rev in procs}
+            for rev, x in r.items():
+                total[rev] += x["s"]
+                steps[rev] += x["steps"]
+            if all(x["steps"] == args.chunk for x in r.values()):
+                ratios.append(r[args.b]["s"] / r[args.a]["s"])
+            done = any(x["steps"] < args.chunk for x in r.values())
+        n = r[args.a]["n"]
+        for p in procs.values():
+            p.stdin.close()
+            p.wait()
+    print(f"# paired dam break to t = {args.t_end} s, {args.threads} thread(s), turns of {args.chunk} steps; "
+          f"load average {os.getloadavg()[0]:.2f}")
+    for rev in (args.a, args.b):
+        print(f"{rev:>12s}: {total[rev]:.2f} s over {steps[rev]} steps, {1e3 * total[rev] / steps[rev]:.3f} ms per "
+              f"step, {1e6 * total[rev] / steps[rev] / n:.3f} us per particle-step")
+    q = np.percentile(ratios, [25, 50, 75]) if ratios else [float("nan")] * 3
+    print(f"B / A: total {total[args.b] / total[args.a]:.3f}; per turn median {q[1]:.3f} "
+          f"(quartiles {q[0]:.3f}, {q[2]:.3f}; {len(ratios)} turns)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
