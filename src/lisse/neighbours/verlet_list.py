@@ -115,8 +115,6 @@ def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -
     return 0.5 * 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
 
 
-
-
 def block_count() -> int:
     """How many blocks of rows the list is cut into (VerletList.bounds): 16, or the next multiple
     of 16 at or above the machine's largest thread count, so that every thread has blocks to take.

@@ -18,8 +18,8 @@ fluid particles feel wall particles through the same pressure and viscous terms.
 The loop is one compiled, fused pass. Over a Verlet list (the default where one is kept, see
 System) each pair's terms are computed once and added to both particles, the pressure and
 viscous forces as equal and opposite (so momentum is conserved pair by pair), in blocks of rows
-side by side, each keeping apart what it adds beyond its end (wcsph_rates_listed); over cell rows each particle
-sums its own rates (no races). Either way every particle's sums come in a fixed order, so results
+side by side, each keeping apart what it adds beyond its end (wcsph_rates_listed); over cell
+rows each particle sums its own rates (no races). Either way every particle's sums come in a fixed order, so results
 do not depend on the number of threads.
 It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| over approaching pairs
 (where the viscous term acts) for the time-step limit of Monaghan & Kos (1999).
@@ -216,8 +216,8 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
 
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
     (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
-    P: the packed rows of particle_terms (x, v, rho, p / rho^2, m, m / rho). The artificial viscosity uses c0 for
-    the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
+    P: the packed rows of particle_terms (x, v, rho, p / rho^2, m, m / rho). The artificial
+    viscosity uses c0 for the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
     approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
     diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
     continuity_fluid = False leaves fluid drho to summation. nu > 0 adds the laminar viscosity,
@@ -289,7 +289,7 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, 
     bounds[b + 1] - 1, about the same number of pairs each), all side by side: a block adds to
     its own particles' sums in `work` (n, 6), which no other block writes, and keeps what it adds
     to the reach[b] particles after its end in spill[b] (n_blocks, >= max reach, 6); then each
-    block takes in the spills that reach into it, the nearest block's last. Every particle's sums
+    block takes in the spills that reach into it, the nearest block's first. Every particle's sums
     thus come in a fixed order: the same rates for any number of threads, and the same as over
     cell rows up to rounding."""
     kcode = len(ktag) - 1
