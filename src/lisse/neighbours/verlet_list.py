@@ -105,6 +105,31 @@ def _largest_shift2(x, x0):
     return m
 
 
+@njit(cache=True)
+def _cut_blocks(counts, ahead, bounds, spill):
+    """Block b ends after the first row where the pairs so far reach (b + 1) / nb of all pairs
+    (the last block at the last row; fewer blocks where there are fewer rows); spill[b]: how far
+    past its end its rows write (VerletList._blocks). Returns the number of blocks."""
+    n = counts.shape[0]
+    nb = spill.shape[0]
+    total = 0
+    for i in range(n):
+        total += counts[i]
+    bounds[0] = 0
+    used = 0
+    run = 0
+    last = -1
+    for i in range(n):
+        run += counts[i]
+        last = max(last, i + ahead[i])
+        if i == n - 1 or (used < nb - 1 and run * nb >= (used + 1) * total):
+            spill[used] = max(last + 1 - (i + 1), 0)
+            used += 1
+            bounds[used] = i + 1
+            last = -1
+    return used
+
+
 MAX_BYTES = 512 * 2**20  # a larger list is not kept: the loops use cell rows instead
 
 
@@ -169,18 +194,11 @@ class VerletList:
         to the block's own particles and to the spill[b] particles after it (its rows reach no
         further ahead), so the blocks can run side by side, each keeping what it adds beyond its
         end apart until all are done. Equal pairs give each thread about the same work."""
-        n = counts.shape[0]
-        c = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(counts, out=c[1:])
         nb = block_count()
-        cuts = np.searchsorted(c, c[-1] * np.arange(1, nb) / nb)
-        self.bounds = np.unique(np.concatenate(([0], cuts, [n]))).astype(np.int64)
-        if n == 0:
-            self.spill = np.zeros(0, dtype=np.int64)
-            return
-        last = np.arange(n) + ahead  # the last particle each row writes to
-        hi = self.bounds[1:]
-        self.spill = np.maximum(np.maximum.reduceat(last, self.bounds[:-1]) + 1 - hi, 0)
+        bounds = np.empty(nb + 1, dtype=np.int64)
+        spill = np.empty(nb, dtype=np.int64)
+        used = _cut_blocks(counts, ahead, bounds, spill)
+        self.bounds, self.spill = bounds[: used + 1].copy(), spill[:used].copy()
 
     def holds(self, x: np.ndarray, x_built: np.ndarray) -> bool:
         """True while no particle has moved more than skin / 2 x the support since the build
