@@ -30,7 +30,8 @@ from .io import write_summary
 from .io.checkpoint import read_checkpoint, write_checkpoint
 from .system import System
 
-GOOD_STATE_EVERY = 50  # steps between in-memory copies of the last good state (a copy of every field: ~0.5 ms at 8 k particles)
+# steps between in-memory copies of the last good state (a copy of every field: ~0.5 ms at 8 k particles)
+GOOD_STATE_EVERY = 50
 
 
 @dataclass

@@ -14,8 +14,9 @@ and testing those candidates, with a branch that mispredicts about half the time
 third of the WCSPH loop. The skin trades the list's length against how often it is built;
 measured on the dam break at dp = 0.0175 m (1 thread, CPU time per step over the first 0.6 s
 and 1.2 s, rates plus builds, with a list of both directions of each pair): skin 0.02 5.7 ms,
-0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5, 0.3 6.8, against 6.6-7.1 ms for cell rows with a sort at every step. With 0.05 the list holds
-about 1.05 times the pairs within the support and is built every 4 to 6 steps.
+0.035 5.5, 0.05 5.5-5.8, 0.1 5.7-6.0, 0.2 6.5, 0.3 6.8, against 6.6-7.1 ms for cell rows with a
+sort at every step. With 0.05 the list holds about 1.05 times the pairs within the support and
+is built every 4 to 6 steps.
 
 The cell list stays valid between builds for any search of radius up to the support: its cells
 are sized for (1 + skin) x the support (see System), and a particle is at most skin / 2 x the
@@ -123,7 +124,7 @@ def _cut_blocks(counts, ahead, bounds, spill):
         run += counts[i]
         last = max(last, i + ahead[i])
         if i == n - 1 or (used < nb - 1 and run * nb >= (used + 1) * total):
-            spill[used] = max(last + 1 - (i + 1), 0)
+            spill[used] = max(last - i, 0)  # rows i + 1 .. last lie past the block
             used += 1
             bounds[used] = i + 1
             last = -1

@@ -19,8 +19,8 @@ The loop is one compiled, fused pass. Over a Verlet list (the default where one 
 System) each pair's terms are computed once and added to both particles, the pressure and
 viscous forces as equal and opposite (so momentum is conserved pair by pair), in blocks of rows
 side by side, each keeping apart what it adds beyond its end (wcsph_rates_listed); over cell
-rows each particle sums its own rates (no races). Either way every particle's sums come in a fixed order, so results
-do not depend on the number of threads.
+rows each particle sums its own rates (no races). Either way every particle's sums come in a
+fixed order, so results do not depend on the number of threads.
 It also returns, per particle, max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| over approaching pairs
 (where the viscous term acts) for the time-step limit of Monaghan & Kos (1999).
 
@@ -217,8 +217,8 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
     (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
     P: the packed rows of particle_terms (x, v, rho, p / rho^2, m, m / rho). The artificial
-    viscosity uses c0 for the pair's sound speed, as DualSPHysics does. mu_max_i is the largest |mu_ij| over
-    approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
+    viscosity uses c0 for the pair's sound speed, as DualSPHysics does. mu_max_i is the largest
+    |mu_ij| over approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
     diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
     continuity_fluid = False leaves fluid drho to summation. nu > 0 adds the laminar viscosity,
     with vw the velocity each neighbour enters it with (v for fluid; the no-slip velocity of
@@ -277,7 +277,7 @@ def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, dim
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, dtag,
+def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
                        acc, drho, mu_max):
@@ -288,10 +288,10 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, 
     The rows are taken in blocks of consecutive particles (block b: rows bounds[b] ..
     bounds[b + 1] - 1, about the same number of pairs each), all side by side: a block adds to
     its own particles' sums in `work` (n, 6), which no other block writes, and keeps what it adds
-    to the reach[b] particles after its end in spill[b] (n_blocks, >= max reach, 6); then each
-    block takes in the spills that reach into it, the nearest block's first. Every particle's sums
-    thus come in a fixed order: the same rates for any number of threads, and the same as over
-    cell rows up to rounding."""
+    to the spill_len[b] particles after its end in spill[b] (n_blocks, >= max spill_len, 6);
+    then each block takes in the spills that reach into it, the nearest block's first. Every
+    particle's sums thus come in a fixed order: the same rates for any number of threads, and the
+    same as over cell rows up to rounding."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     gx, gy, gz = g[0], g[1], g[2]
@@ -303,7 +303,7 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, 
         for i in range(lo, hi):
             for f in range(6):
                 work[i, f] = 0.0
-        for k in range(reach[b]):
+        for k in range(spill_len[b]):
             for f in range(6):
                 sp[k, f] = 0.0
         _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, sp, dim, kcode, prm)
@@ -314,7 +314,7 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, reach, work, spill, 
         e = b - 1
         while e >= 0 and bounds[e + 1] + spill.shape[1] > lo:  # earlier blocks whose spill may reach in
             end = bounds[e + 1]
-            for j in range(max(lo, end), min(hi, end + reach[e])):
+            for j in range(max(lo, end), min(hi, end + spill_len[e])):
                 k = j - end
                 _add_to(work, j, (spill[e, k, 0], spill[e, k, 1], spill[e, k, 2], spill[e, k, 3], spill[e, k, 4],
                                   spill[e, k, 5]))
