@@ -254,10 +254,27 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
     return mu_all, a2_all
 
 
-@njit(cache=True, inline="always", fastmath=_FASTMATH)
-def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, dim, kcode, prm):
+# The serial work of one block of listed rows. Compiled as functions of their own, called once
+# per block from the parallel loops, and without reference counting (_nrt=False: they allocate
+# nothing, and the arrays belong to the caller): inlined into the parallel loop, the pair terms
+# made its cold compile take 18 s; compiled as functions with reference counting, they ran 1.4 to
+# 1.6 x slower (an atomic increment and decrement of the arrays' counts per pair).
+_BLOCK = dict(cache=True, fastmath=_FASTMATH, error_model="numpy", _nrt=False)
+
+
+@njit(**_BLOCK)
+def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, n_spill, dtag, ktag, prm):
     """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums: to work for
-    particles below hi, to spill (row j - hi) for those after the block."""
+    particles below hi, to spill (row j - hi, the first n_spill rows zeroed first) for those
+    after the block."""
+    dim = len(dtag)  # compile-time constants, as in wcsph_rates
+    kcode = len(ktag) - 1
+    for i in range(lo, hi):
+        for f in range(6):
+            work[i, f] = 0.0
+    for k in range(n_spill):
+        for f in range(6):
+            spill[k, f] = 0.0
     for i in range(lo, hi):
         fluid_i = kind[i] == 0
         own_i = _own(i, P, vw)
@@ -276,7 +293,31 @@ def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, dim
         _add_to(work, i, sums)
 
 
-@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+@njit(**_BLOCK)
+def _finish_block(b, bounds, spill_len, spill, work, kind, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho,
+                  mu_max):
+    """Take into block b's sums the spills of earlier blocks that reach into it, nearest first,
+    and store its particles' rates (_store). Returns the block's (max mu_max, max |a|^2)."""
+    lo, hi = bounds[b], bounds[b + 1]
+    e = b - 1
+    while e >= 0 and bounds[e + 1] + spill.shape[1] > lo:  # earlier blocks whose spill may reach in
+        end = bounds[e + 1]
+        for j in range(max(lo, end), min(hi, end + spill_len[e])):
+            k = j - end
+            _add_to(work, j, (spill[e, k, 0], spill[e, k, 1], spill[e, k, 2], spill[e, k, 3], spill[e, k, 4],
+                              spill[e, k, 5]))
+        e -= 1
+    mu_b = 0.0
+    a2_b = 0.0
+    for i in range(lo, hi):
+        sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
+        m, a2 = _store(i, kind[i] == 0, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_b = max(mu_b, m)
+        a2_b = max(a2_b, a2)
+    return mu_b, a2_b
+
+
+@njit(cache=True, parallel=True)
 def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag,
                        ktag, fac_g, inv_h, h, r2max,
                        alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
@@ -292,38 +333,18 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spi
     then each block takes in the spills that reach into it, the nearest block's first. Every
     particle's sums thus come in a fixed order: the same rates for any number of threads, and the
     same as over cell rows up to rounding."""
-    kcode = len(ktag) - 1
-    dim = len(dtag)
-    gx, gy, gz = g[0], g[1], g[2]
     prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     nb = bounds.shape[0] - 1
     for b in prange(nb):
-        lo, hi = bounds[b], bounds[b + 1]
-        sp = spill[b]
-        for i in range(lo, hi):
-            for f in range(6):
-                work[i, f] = 0.0
-        for k in range(spill_len[b]):
-            for f in range(6):
-                sp[k, f] = 0.0
-        _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, sp, dim, kcode, prm)
+        _listed_block(bounds[b], bounds[b + 1], P, kind, vw, rep, offs, counts, nbrs, work, spill[b], spill_len[b],
+                      dtag, ktag, prm)
     mu_all = 0.0
     a2_all = 0.0
-    for b in prange(nb):
-        lo, hi = bounds[b], bounds[b + 1]
-        e = b - 1
-        while e >= 0 and bounds[e + 1] + spill.shape[1] > lo:  # earlier blocks whose spill may reach in
-            end = bounds[e + 1]
-            for j in range(max(lo, end), min(hi, end + spill_len[e])):
-                k = j - end
-                _add_to(work, j, (spill[e, k, 0], spill[e, k, 1], spill[e, k, 2], spill[e, k, 3], spill[e, k, 4],
-                                  spill[e, k, 5]))
-            e -= 1
-        for i in range(lo, hi):
-            sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
-            m, a2 = _store(i, kind[i] == 0, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
-            mu_all = max(mu_all, m)
-            a2_all = max(a2_all, a2)
+    for b in prange(nb):  # (b is unsigned in the parallel loop: np.int64(b), one signature)
+        m, a2 = _finish_block(np.int64(b), bounds, spill_len, spill, work, kind, g[0], g[1], g[2], continuity_fluid, dhc0, h,
+                              acc, drho, mu_max)
+        mu_all = max(mu_all, m)
+        a2_all = max(a2_all, a2)
     return mu_all, a2_all
 
 
