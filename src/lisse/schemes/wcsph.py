@@ -205,7 +205,48 @@ def _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep,
             k_rep, inv_hr)
 
 
-@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+# The serial work on a range of rows (_cell_rows, _listed_block, _finish_block): compiled as
+# functions of their own, called once per range from the parallel loops, and without reference
+# counting (_nrt=False: they allocate nothing, the arrays belong to the caller). Inlined into the
+# parallel loop, the pair terms made the dam break's cold compile of the listed loop take 18 s
+# (Numba's parallel passes over the inlined code); compiled as functions with reference counting,
+# they ran 1.4-1.6 x slower (an atomic increment and decrement of the arrays' counts per pair).
+_BLOCK = dict(cache=True, fastmath=_FASTMATH, error_model="numpy", _nrt=False)
+_ROWS = 64  # particles per call of _cell_rows
+
+
+@njit(**_BLOCK)
+def _cell_rows(lo, hi, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, gx, gy, gz, continuity_fluid, dhc0, h,
+               vw, rep, acc, drho, mu_max):
+    """wcsph_rates for particles lo .. hi - 1, each summing its own pairs over the cell rows.
+    Returns their (max mu_max, max |a|^2)."""
+    kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    mu_b = 0.0
+    a2_b = 0.0
+    for i in range(lo, hi):
+        fluid_i = kind[i] == 0
+        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        if fluid_i or not rep[i]:  # a repulsive wall particle has no rates
+            own_i = _own(i, P, vw)
+            cell = cells[i]
+            for dz in range(-rz, rz + 1):
+                for dy in range(-ry, ry + 1):
+                    j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                    for j in range(j0, j1):
+                        if fluid_i:
+                            sums = _add(sums, _pair(own_i, j, P, kind, vw, rep, dim, kcode, prm)[0])
+                        elif kind[j] == 0:  # wall-wall pairs do nothing
+                            own_j = _own(j, P, vw)
+                            sums = _add(sums, _pair(own_j, i, P, kind, vw, rep, dim, kcode, prm)[1])
+        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        mu_b = max(mu_b, m)
+        a2_b = max(a2_b, a2)
+    return mu_b, a2_b
+
+
+@njit(cache=True, parallel=True)
 def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
                 ktag, fac_g, inv_h, h, r2max,
                 alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
@@ -226,40 +267,17 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
     by k_rep = K / beta^(d-1) [m^2/s^2] with Phi(|r| inv_hr) (boundaries/repulsive.py) instead of
     pressure.
     """
-    kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
-    dim = len(dtag)
-    ry, rz = offsets(dim, reach)
-    gx, gy, gz = g[0], g[1], g[2]
     prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
+    n = P.shape[0]
     mu_all = 0.0
     a2_all = 0.0
-    for i in prange(P.shape[0]):
-        fluid_i = kind[i] == 0
-        sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-        if fluid_i or not rep[i]:  # a repulsive wall particle has no rates
-            own_i = _own(i, P, vw)
-            cell = cells[i]
-            for dz in range(-rz, rz + 1):
-                for dy in range(-ry, ry + 1):
-                    j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
-                    for j in range(j0, j1):
-                        if fluid_i:
-                            sums = _add(sums, _pair(own_i, j, P, kind, vw, rep, dim, kcode, prm)[0])
-                        elif kind[j] == 0:  # wall-wall pairs do nothing
-                            own_j = _own(j, P, vw)
-                            sums = _add(sums, _pair(own_j, i, P, kind, vw, rep, dim, kcode, prm)[1])
-        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+    for c in prange((n + _ROWS - 1) // _ROWS):  # (c is unsigned in the parallel loop)
+        lo = np.int64(c) * _ROWS
+        m, a2 = _cell_rows(lo, min(lo + _ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, g[0], g[1],
+                           g[2], continuity_fluid, dhc0, h, vw, rep, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
     return mu_all, a2_all
-
-
-# The serial work of one block of listed rows. Compiled as functions of their own, called once
-# per block from the parallel loops, and without reference counting (_nrt=False: they allocate
-# nothing, and the arrays belong to the caller): inlined into the parallel loop, the pair terms
-# made its cold compile take 18 s; compiled as functions with reference counting, they ran 1.4 to
-# 1.6 x slower (an atomic increment and decrement of the arrays' counts per pair).
-_BLOCK = dict(cache=True, fastmath=_FASTMATH, error_model="numpy", _nrt=False)
 
 
 @njit(**_BLOCK)
@@ -341,8 +359,8 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spi
     mu_all = 0.0
     a2_all = 0.0
     for b in prange(nb):  # (b is unsigned in the parallel loop: np.int64(b), one signature)
-        m, a2 = _finish_block(np.int64(b), bounds, spill_len, spill, work, kind, g[0], g[1], g[2], continuity_fluid, dhc0, h,
-                              acc, drho, mu_max)
+        m, a2 = _finish_block(np.int64(b), bounds, spill_len, spill, work, kind, g[0], g[1], g[2], continuity_fluid,
+                              dhc0, h, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
     return mu_all, a2_all
