@@ -14,10 +14,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_f
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 
 
 @dataclass(frozen=True)
@@ -25,15 +27,15 @@ class GhostWall:
     name: str = "ghost"
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def ghost_wall_state(x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag, reach, ktag, inv_h, r2max, g,
-                     rho0, b, gamma, pb):
-    """Set p and rho of every ghost wall particle (see the module docstring)."""
+@njit(**serial_rows(True))
+def _ghost_wall_state_rows(lo, hi, x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag, reach, ktag, inv_h,
+                           r2max, g, rho0, b, gamma, pb):
+    """ghost_wall_state for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
     inv_gamma = 1.0 / gamma
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] == 0 or not ghost[i]:
             continue
         sw = 0.0
@@ -69,3 +71,16 @@ def ghost_wall_state(x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dta
                 pw = pb
         p[i] = pw
         rho[i] = rho0 * (1.0 + (pw - pb) / b) ** inv_gamma
+
+
+@njit(cache=True, parallel=True)
+def ghost_wall_state(x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag, reach, ktag, inv_h, r2max, g,
+                     rho0, b, gamma, pb):
+    """Set p and rho of every ghost wall particle (see the module docstring)."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _ghost_wall_state_rows(lo, min(lo + ROWS, n_rows), x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag,
+                               reach, ktag, inv_h, r2max, g, rho0, b, gamma, pb)
+
+

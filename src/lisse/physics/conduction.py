@@ -17,10 +17,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 
 
 @dataclass(frozen=True)
@@ -32,15 +34,15 @@ class HeatConduction:
             raise ValueError(f"diffusivity: must be > 0, got {self.diffusivity!r}")
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def conduction_rates(x, rho, mass, temp, kind, conducts, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h,
-                     r2max, diffusivity, dtemp):
-    """dT/dt of every particle into dtemp (0 for walls and for particles that do not conduct)."""
+@njit(**serial_rows(True))
+def _conduction_rates_rows(lo, hi, x, rho, mass, temp, kind, conducts, cells, start, nx, ny, dtag, reach, ktag, fac_g,
+                           inv_h, h, r2max, diffusivity, dtemp):
+    """conduction_rates for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
     eta2 = 1e-6 * h * h
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] != 0 or not conducts[i]:
             dtemp[i] = 0.0
             continue
@@ -63,3 +65,16 @@ def conduction_rates(x, rho, mass, temp, kind, conducts, cells, start, nx, ny, d
                     f = fac_g * shape_dfq(kcode, rr**0.5 * inv_h) * rr / (rr + eta2)
                     s += mass[j] * (rhoi + rho[j]) / (rhoi * rho[j]) * (ti - temp[j]) * f
         dtemp[i] = diffusivity * s
+
+
+@njit(cache=True, parallel=True)
+def conduction_rates(x, rho, mass, temp, kind, conducts, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h,
+                     r2max, diffusivity, dtemp):
+    """dT/dt of every particle into dtemp (0 for walls and for particles that do not conduct)."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _conduction_rates_rows(lo, min(lo + ROWS, n_rows), x, rho, mass, temp, kind, conducts, cells, start, nx, ny,
+                               dtag, reach, ktag, fac_g, inv_h, h, r2max, diffusivity, dtemp)
+
+

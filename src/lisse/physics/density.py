@@ -10,11 +10,13 @@ kernel volume, but it underestimates density at a free surface.
 """
 from dataclasses import dataclass
 
+import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_f
 
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 
 
 @dataclass(frozen=True)
@@ -27,12 +29,12 @@ class Summation:
     name: str = "summation"
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac_w, inv_h, r2max, rho):
-    """rho_i = sum_j m_j W_ij for fluid particles (kind 0); wall densities are left as they are."""
+@njit(**serial_rows(True))
+def _summation_density_rows(lo, hi, x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac_w, inv_h, r2max, rho):
+    """summation_density for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] != 0:
             continue
         c = cells[i]
@@ -48,3 +50,15 @@ def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac
                     if r2 < r2max:
                         s += mass[j] * shape_f(kcode, r2**0.5 * inv_h)
         rho[i] = s * fac_w
+
+
+@njit(cache=True, parallel=True)
+def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac_w, inv_h, r2max, rho):
+    """rho_i = sum_j m_j W_ij for fluid particles (kind 0); wall densities are left as they are."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _summation_density_rows(lo, min(lo + ROWS, n_rows), x, mass, kind, cells, start, nx, ny, dim, reach, ktag,
+                                fac_w, inv_h, r2max, rho)
+
+

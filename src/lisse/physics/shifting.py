@@ -12,10 +12,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 
 
 @dataclass(frozen=True)
@@ -27,15 +29,15 @@ class ParticleShifting:
             raise ValueError(f"shifting: must be > 0, got {self.coefficient!r}")
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def shifting_displacement(x, v, rho, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, h,
-                          r2max, coefficient, dt, out):
-    """The shift dr of every particle into out (N, 3); 0 for walls and incomplete supports."""
+@njit(**serial_rows(True))
+def _shifting_displacement_rows(lo, hi, x, v, rho, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g,
+                                inv_h, h, r2max, coefficient, dt, out):
+    """shifting_displacement for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
     cap = 0.1 * h
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         out[i, 0] = 0.0
         out[i, 1] = 0.0
         out[i, 2] = 0.0
@@ -77,3 +79,16 @@ def shifting_displacement(x, v, rho, mass, kind, cells, start, nx, ny, dtag, rea
             out[i, 1] = s1
         if dim >= 3:
             out[i, 2] = s2
+
+
+@njit(cache=True, parallel=True)
+def shifting_displacement(x, v, rho, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, h,
+                          r2max, coefficient, dt, out):
+    """The shift dr of every particle into out (N, 3); 0 for walls and incomplete supports."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _shifting_displacement_rows(lo, min(lo + ROWS, n_rows), x, v, rho, mass, kind, cells, start, nx, ny, dtag,
+                                    reach, ktag, fac_w, fac_g, inv_h, h, r2max, coefficient, dt, out)
+
+

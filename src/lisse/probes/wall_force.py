@@ -17,15 +17,17 @@ from ..boundaries.repulsive import repulsion_shape
 from ..kernels.dispatch import shape_df
 
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 
 
-@njit(cache=True, parallel=True)
-def _wall_forces(sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim, reach,
-                 ktag, fac_dw, inv_h, h, r2max, alpha, rep, k_rep, inv_hr, out):
+@njit(**serial_rows(False))
+def _wall_forces_rows(lo, hi, sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim, reach, ktag, fac_dw, inv_h,
+                      h, r2max, alpha, rep, k_rep, inv_hr, out):
+    """_wall_forces for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
     eta2 = 0.01 * h * h
-    for k in prange(sel.shape[0]):
+    for k in range(lo, hi):
         i = sel[k]
         f0 = 0.0
         f1 = 0.0
@@ -65,6 +67,16 @@ def _wall_forces(sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim, r
         out[k, 0] = f0
         out[k, 1] = f1
         out[k, 2] = f2
+
+
+@njit(cache=True, parallel=True)
+def _wall_forces(sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim, reach,
+                 ktag, fac_dw, inv_h, h, r2max, alpha, rep, k_rep, inv_hr, out):
+    n_rows = sel.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _wall_forces_rows(lo, min(lo + ROWS, n_rows), sel, x, v, rho, mass, kind, p, c0, cells, start, nx, ny, dim,
+                          reach, ktag, fac_dw, inv_h, h, r2max, alpha, rep, k_rep, inv_hr, out)
 
 
 def wall_forces(system, selection: np.ndarray, view=None) -> np.ndarray:

@@ -36,20 +36,21 @@ from ..kernels import Kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.cell_list import offsets, row_range
 from ..physics.viscosity import ArtificialViscosity
+from ..row_ranges import ROWS, serial_rows
 from .wcsph import step_limits
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}
 
 
-@njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def gas_density(x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag, sigma, support, eta, adaptive,
-                iterations, rho, divv):
-    """Summation density with each particle's own h (updated `iterations` times from the density
-    when adaptive), and the velocity divergence div v_i = -(1/rho_i) sum_j m_j v_ij . grad W(h_i)."""
+# Without 'reassoc' (reassociated, the short sums over a 1D row ran 2.4 x slower in the sod case)
+@njit(**serial_rows(_FASTMATH - {"reassoc"}))
+def _gas_density_rows(lo, hi, x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag, sigma, support, eta,
+                      adaptive, iterations, rho, divv):
+    """gas_density for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] != 0:
             divv[i] = 0.0
             continue
@@ -85,13 +86,26 @@ def gas_density(x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag, s
             hs[i] = h
 
 
-@njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dtag, reach, ktag, sigma, support,
-              alpha, beta, g1, g2, g, acc, de, mu_max):
+@njit(cache=True, parallel=True)
+def gas_density(x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag, sigma, support, eta, adaptive,
+                iterations, rho, divv):
+    """Summation density with each particle's own h (updated `iterations` times from the density
+    when adaptive), and the velocity divergence div v_i = -(1/rho_i) sum_j m_j v_ij . grad W(h_i)."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _gas_density_rows(lo, min(lo + ROWS, n_rows), x, v, mass, kind, hs, cells, start, nx, ny, dtag, reach, ktag,
+                          sigma, support, eta, adaptive, iterations, rho, divv)
+
+
+@njit(**serial_rows(_FASTMATH))
+def _gas_rates_rows(lo, hi, x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dtag, reach, ktag, sigma,
+                    support, alpha, beta, g1, g2, g, acc, de, mu_max):
+    """gas_rates for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] != 0:
             for d in range(3):
                 acc[i, d] = 0.0
@@ -153,6 +167,16 @@ def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dt
         acc[i, 2] = a2 + g[2]
         de[i] = dei
         mu_max[i] = mumax
+
+
+@njit(cache=True, parallel=True)
+def gas_rates(x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny, dtag, reach, ktag, sigma, support,
+              alpha, beta, g1, g2, g, acc, de, mu_max):
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _gas_rates_rows(lo, min(lo + ROWS, n_rows), x, v, rho, mass, e, p, c, hs, divv, kind, cells, start, nx, ny,
+                        dtag, reach, ktag, sigma, support, alpha, beta, g1, g2, g, acc, de, mu_max)
 
 
 @njit(cache=True, parallel=True)

@@ -27,17 +27,17 @@ from ..boundaries.no_slip import apply_slip, no_slip_velocity
 from ..kernels import Kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
 from .wcsph import step_limits
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def number_density(x, kind, mass, cells, start, nx, ny, dtag, reach, ktag, fac_w, inv_h, r2max, vol, rho):
-    """V_i = 1 / sum_j W_ij over all particles (self included) and rho_i = m_i / V_i, for fluid
-    particles; wall particles keep rho and get V = m / rho."""
+@njit(**serial_rows(True))
+def _number_density_rows(lo, hi, x, kind, mass, cells, start, nx, ny, dtag, reach, ktag, fac_w, inv_h, r2max, vol, rho):
+    """number_density for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if kind[i] != 0:
             vol[i] = mass[i] / rho[i]
             continue
@@ -57,13 +57,25 @@ def number_density(x, kind, mass, cells, start, nx, ny, dtag, reach, ktag, fac_w
         rho[i] = mass[i] / vol[i]
 
 
-@njit(cache=True, parallel=True, fastmath=True)
-def tvf_rates(x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h, r2max,
-              nu, pb, g, acc, acc_tv, mu_max):
+@njit(cache=True, parallel=True)
+def number_density(x, kind, mass, cells, start, nx, ny, dtag, reach, ktag, fac_w, inv_h, r2max, vol, rho):
+    """V_i = 1 / sum_j W_ij over all particles (self included) and rho_i = m_i / V_i, for fluid
+    particles; wall particles keep rho and get V = m / rho."""
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _number_density_rows(lo, min(lo + ROWS, n_rows), x, kind, mass, cells, start, nx, ny, dtag, reach, ktag, fac_w,
+                             inv_h, r2max, vol, rho)
+
+
+@njit(**serial_rows(True))
+def _tvf_rates_rows(lo, hi, x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_g,
+                    inv_h, h, r2max, nu, pb, g, acc, acc_tv, mu_max):
+    """tvf_rates for rows lo .. hi - 1 (row_ranges.py)."""
     kcode = len(ktag) - 1
     dim = len(dtag)
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         for d in range(3):
             acc[i, d] = 0.0
             acc_tv[i, d] = 0.0
@@ -116,6 +128,16 @@ def tvf_rates(x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag,
         acc_tv[i, 1] = t1 / m
         acc_tv[i, 2] = t2 / m
         mu_max[i] = mumax
+
+
+@njit(cache=True, parallel=True)
+def tvf_rates(x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h, r2max,
+              nu, pb, g, acc, acc_tv, mu_max):
+    n_rows = x.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _tvf_rates_rows(lo, min(lo + ROWS, n_rows), x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag,
+                        reach, ktag, fac_g, inv_h, h, r2max, nu, pb, g, acc, acc_tv, mu_max)
 
 
 @dataclass

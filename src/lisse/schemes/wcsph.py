@@ -43,6 +43,7 @@ from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
+from ..row_ranges import ROWS, serial_rows
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
 
@@ -205,14 +206,9 @@ def _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep,
             k_rep, inv_hr)
 
 
-# The serial work on a range of rows (_cell_rows, _listed_block, _finish_block): compiled as
-# functions of their own, called once per range from the parallel loops, and without reference
-# counting (_nrt=False: they allocate nothing, the arrays belong to the caller). Inlined into the
-# parallel loop, the pair terms made the dam break's cold compile of the listed loop take 18 s
-# (Numba's parallel passes over the inlined code); compiled as functions with reference counting,
-# they ran 1.4-1.6 x slower (an atomic increment and decrement of the arrays' counts per pair).
-_BLOCK = dict(cache=True, fastmath=_FASTMATH, error_model="numpy", _nrt=False)
-_ROWS = 64  # particles per call of _cell_rows
+# The serial work on a range of rows (_cell_rows; _listed_block and _finish_block on a block of
+# the pair list), called from thin parallel loops (row_ranges.py).
+_BLOCK = serial_rows(_FASTMATH)
 
 
 @njit(**_BLOCK)
@@ -271,9 +267,9 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
     n = P.shape[0]
     mu_all = 0.0
     a2_all = 0.0
-    for c in prange((n + _ROWS - 1) // _ROWS):  # (c is unsigned in the parallel loop)
-        lo = np.int64(c) * _ROWS
-        m, a2 = _cell_rows(lo, min(lo + _ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, g[0], g[1],
+    for c in prange((n + ROWS - 1) // ROWS):  # (c is unsigned in the parallel loop)
+        lo = np.int64(c) * ROWS
+        m, a2 = _cell_rows(lo, min(lo + ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, g[0], g[1],
                            g[2], continuity_fluid, dhc0, h, vw, rep, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
