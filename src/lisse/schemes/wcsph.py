@@ -267,8 +267,8 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
     n = P.shape[0]
     mu_all = 0.0
     a2_all = 0.0
-    for c in prange((n + ROWS - 1) // ROWS):  # (c is unsigned in the parallel loop)
-        lo = np.int64(c) * ROWS
+    for chunk in prange((n + ROWS - 1) // ROWS):  # (chunk is unsigned in the parallel loop)
+        lo = np.int64(chunk) * ROWS
         m, a2 = _cell_rows(lo, min(lo + ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, g[0], g[1],
                            g[2], continuity_fluid, dhc0, h, vw, rep, acc, drho, mu_max)
         mu_all = max(mu_all, m)
@@ -281,7 +281,7 @@ def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, n_s
     """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums: to work for
     particles below hi, to spill (row j - hi, the first n_spill rows zeroed first) for those
     after the block."""
-    dim = len(dtag)  # compile-time constants, as in wcsph_rates
+    dim = len(dtag)  # compile-time constants, as in _cell_rows
     kcode = len(ktag) - 1
     for i in range(lo, hi):
         for f in range(6):
