@@ -6,9 +6,13 @@ A loop over particles is written as a serial function of the range lo .. hi - 1,
 division by zero gives inf / nan as in NumPy, as it does in a parallel loop's body), and a
 parallel loop that only calls it, ROWS particles a call:
 
-    for c in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(c) * ROWS      # (the parallel loop's index is unsigned)
-        _rows(lo, min(lo + ROWS, n), ...)
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS      # (the parallel loop's index is unsigned)
+        _rows(lo, min(lo + ROWS, n_rows), ...)
+
+Each module writes these three lines out: a shared parallel loop taking the rows function as an
+argument would have to be compiled anew in every process (Numba does not cache a function that
+uses another compiled function as a value).
 
 With the neighbour sums inlined into the parallel loop itself, Numba's parallel passes over the
 inlined code made the cold compile of the dam break's pair loop take 18 s; as a serial function

@@ -82,5 +82,3 @@ def ghost_wall_state(x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dta
         lo = np.int64(chunk) * ROWS
         _ghost_wall_state_rows(lo, min(lo + ROWS, n_rows), x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag,
                                reach, ktag, inv_h, r2max, g, rho0, b, gamma, pb)
-
-

@@ -40,8 +40,8 @@ the time on 2 threads (in-process A/B, median of per-round ratios, four repeats)
 """
 from __future__ import annotations
 
-import numpy as np
 import numba
+import numpy as np
 from numba import njit, prange
 
 from .cell_list import CellList, offsets, row_range

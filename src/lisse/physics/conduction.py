@@ -76,5 +76,3 @@ def conduction_rates(x, rho, mass, temp, kind, conducts, cells, start, nx, ny, d
         lo = np.int64(chunk) * ROWS
         _conduction_rates_rows(lo, min(lo + ROWS, n_rows), x, rho, mass, temp, kind, conducts, cells, start, nx, ny,
                                dtag, reach, ktag, fac_g, inv_h, h, r2max, diffusivity, dtemp)
-
-

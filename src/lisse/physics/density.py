@@ -60,5 +60,3 @@ def summation_density(x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac
         lo = np.int64(chunk) * ROWS
         _summation_density_rows(lo, min(lo + ROWS, n_rows), x, mass, kind, cells, start, nx, ny, dim, reach, ktag,
                                 fac_w, inv_h, r2max, rho)
-
-

@@ -90,5 +90,3 @@ def shifting_displacement(x, v, rho, mass, kind, cells, start, nx, ny, dtag, rea
         lo = np.int64(chunk) * ROWS
         _shifting_displacement_rows(lo, min(lo + ROWS, n_rows), x, v, rho, mass, kind, cells, start, nx, ny, dtag,
                                     reach, ktag, fac_w, fac_g, inv_h, h, r2max, coefficient, dt, out)
-
-
