@@ -2,6 +2,7 @@
 
     python benchmarks/paired_ab.py 8fea61a HEAD              # 2 threads, the full 1.5 s
     python benchmarks/paired_ab.py main WORKTREE --threads 1 --t-end 0.5
+    python benchmarks/paired_ab.py main WORKTREE --case hydrostatic --t-end 1 --whole
 
 Separate full runs of two revisions, one after the other, compare the machine's speed at two
 times as much as the code: on a virtual machine whose host speed changes by 1.5x within the hour
@@ -11,7 +12,8 @@ build the built-in dam break and advance it in turns of --chunk steps (default 2
 the same machine within seconds and over the same stretch of the flow. Printed: each revision's
 time per step and per particle-step over the whole run, the ratio of the totals (B / A) and the
 median and quartiles of the per-turn ratios. Only the time loop's compute is timed (no output,
-no probes, no health check). The first turn of each process compiles (or loads the on-disk cache
+no probes, no health check), or with --whole the whole step of the time loop but the output
+(the health check, the good state every 50 steps, the probes). The first turn of each process compiles (or loads the on-disk cache
 of its copy) and is not counted.
 """
 from __future__ import annotations
@@ -31,11 +33,22 @@ import json, sys, time
 import numba
 import lisse
 from lisse.simulation import Simulation
-threads, t_end = int(sys.argv[1]), float(sys.argv[2])
+threads, t_end, name, whole = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3], sys.argv[4] == '1'
+overrides = json.loads(sys.argv[5])
 numba.set_num_threads(threads)
-sim = Simulation(lisse.builtin_case('dam-break', t_end=t_end))
+sim = Simulation(lisse.builtin_case(name, t_end=t_end, **overrides))
 s = sim.system
-n_all = s.n_fluid0 + s.n_wall
+step = sim.scheme.step if hasattr(sim, 'scheme') else sim.integrator.step  # (revisions before the scheme seam)
+if hasattr(s, 'backend'):
+    check = lambda: s.backend.health(s.particles, s.density_bounds())
+else:
+    from lisse import health
+    check = lambda: health.check(s.particles, sim.case.rho0, s.density_bounds())
+if whole:  # the whole step of the time loop: health check, good state every 50 steps, probes
+    from lisse.callbacks import ProbeRecorder
+    rec = ProbeRecorder(sim.case.probes, sim.case.probe_every or t_end / 300.0, None)
+    sim.callbacks = [rec]
+    rec.start(sim)
 t = 0.0
 for line in sys.stdin:
     k = int(line)
@@ -43,10 +56,19 @@ for line in sys.stdin:
     steps = 0
     while steps < k and t < t_end * (1 - 1e-12):
         s.begin_step()
-        t += sim.integrator.step(s, t, t_end - t)
+        dt = step(s, t, t_end - t)
+        t += dt
         steps += 1
-    print(json.dumps({'s': time.perf_counter() - t0, 'steps': steps, 't': t, 'n': n_all, 'from': lisse.__file__}),
-          flush=True)
+        if whole:
+            s.end_step(dt)
+            sim.t, sim.dt = t, dt
+            sim.step += 1
+            check()
+            if sim.step % 50 == 0:
+                sim._snapshot()
+            rec.after_step(sim)
+    print(json.dumps({'s': time.perf_counter() - t0, 'steps': steps, 't': t, 'n': s.n_fluid0 + s.n_wall,
+                      'from': lisse.__file__}), flush=True)
 """
 
 
@@ -68,13 +90,19 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--t-end", type=float, default=1.5, help="simulated time [s] (default 1.5, the whole case)")
     ap.add_argument("--chunk", type=int, default=200, help="steps per turn (default 200)")
+    ap.add_argument("--case", default="dam-break", help="the built-in case (default dam-break)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a case override, e.g. dp=0.00875")
+    ap.add_argument("--whole", action="store_true", help="time the whole step of the time loop (health check, "
+                    "good state, probes), not only the scheme's step")
     args = ap.parse_args(argv)
     root = Path(__file__).resolve().parent.parent
     with tempfile.TemporaryDirectory() as tmp:
         procs = {}
         for rev in (args.a, args.b):
             env = dict(os.environ, PYTHONPATH=str(source_tree(rev, root, Path(tmp))))
-            procs[rev] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end)], env=env,
+            overrides = json.dumps({k: json.loads(v) for k, v in (kv.split("=", 1) for kv in args.set)})
+            procs[rev] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end), args.case,
+                                           "1" if args.whole else "0", overrides], env=env,
                                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
 
         def turn(rev, k):
@@ -103,7 +131,8 @@ def main(argv=None) -> int:
         for p in procs.values():
             p.stdin.close()
             p.wait()
-    print(f"# paired dam break to t = {args.t_end} s, {args.threads} thread(s), turns of {args.chunk} steps; "
+    print(f"# paired {args.case} {' '.join(args.set)} to t = {args.t_end} s, {args.threads} thread(s), turns of "
+          f"{args.chunk} steps{', whole steps' if args.whole else ''}; "
           f"load average {os.getloadavg()[0]:.2f}")
     for rev in (args.a, args.b):
         print(f"{rev:>12s}: {total[rev]:.2f} s over {steps[rev]} steps, {1e3 * total[rev] / steps[rev]:.3f} ms per "

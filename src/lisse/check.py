@@ -51,10 +51,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     r.numbers.update(n_fluid=n_fluid, n_wall=n_wall)
     r.lines.append(f"case {case.name!r}: {dim}D, dp = {dp:g} m, h = {case.h:g} m ({case.h_over_dp:g} dp), "
                    f"kernel {case.kernel}, {case.integrator}")
-    described = {"dynamic": f"dynamic, {system.layers} layers", "ghost": f"ghost, {system.layers} layers",
-                 "repulsive": "repulsive, one layer dp/3 apart", "mirror": "mirror: images, no particles"}
-    treatments = sorted({w.boundary or case.boundary for w in case.walls})
-    walls = f"{n_wall} wall ({'; '.join(described[t] for t in treatments)})"
+    walls = f"{n_wall} wall ({system.describe_walls()})"
     r.lines.append(f"particles: {n_fluid} fluid, {walls}, {ps.n} in all")
 
     # resolution rule: neighbours within the support of a particle in the bulk, self included
@@ -102,29 +99,9 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     if inside:
         r.problems.append(f"{inside} fluid particles lie inside a wall")
 
-    # Mach number (a weakly-compressible liquid); a gas has its own sound speeds
+    # the scheme's speeds (a liquid's Mach number, a gas's sound speeds) and the step at rest
     h = case.h
-    v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
-    if case.scheme == "gas":
-        system.scheme.update_pressure(ps)
-        c_max = float(system.scheme.c[ps.kind == FLUID].max())
-        r.numbers.update(c_max=c_max)
-        r.lines.append(f"ideal gas (gamma = {case.gamma:g}): largest initial sound speed {c_max:.4g}")
-        dt = case.cfl * h / (c_max * (1 + 1.2 * case.alpha) + v_init)
-    else:
-        c0 = case.sound_speed
-        v_col = math.sqrt(2 * case.g_norm * case.depth)
-        v_exp = max(v_col, v_init, system.wall_speed)
-        mach = v_exp / c0
-        r.numbers.update(c0=c0, v_expected=v_exp, mach=mach)
-        r.lines.append(f"speed of sound c0 = {c0:.4g} m/s; expected largest speed {v_exp:.3g} m/s "
-                       f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}): "
-                       f"Mach {mach:.3f}")
-        if mach > MAX_MACH:
-            r.problems.append(f"c0 = {c0:.4g} m/s is too slow for speeds of {v_exp:.3g} m/s (Mach {mach:.3f} > "
-                              f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= "
-                              f"{v_exp / MAX_MACH:.4g}")
-        dt = case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)  # at rest
+    dt = system.scheme.preflight(system, r)
     nu = case.largest_diffusivity
     if nu > 0:
         dt = min(dt, 0.125 * h * h / nu)

@@ -104,7 +104,7 @@ def _run(args) -> int:
         s = sim.system
         print(f"lisse {__version__}: {case.name}: {s.n_fluid0} fluid + {s.n_wall} wall particles, dp = {case.dp:g} m, "
               f"t_end = {case.t_end:g} s, "
-              + (f"c0 = {case.sound_speed:.4g} m/s" if case.scheme != "gas" else f"ideal gas, gamma = {case.gamma:g}")
+              + s.scheme.summary_line(case)
               + f", {sim.threads} threads -> {out}",
               file=sys.stderr)
     progress = (not args.quiet) and sys.stderr.isatty()

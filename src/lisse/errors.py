@@ -1,4 +1,9 @@
-"""The ways a run can stop early, each with its own exit code and a message for the user."""
+"""The ways a run can stop early, each with its own exit code and a message for the user, and the
+error of a case that cannot be run."""
+
+
+class CaseError(ValueError):
+    """A case that cannot be run: the message names the field, the value and what is allowed."""
 
 
 class RunStopped(Exception):

@@ -21,7 +21,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from . import __version__, health
+from . import __version__
 from .callbacks import Checkpointer, FrameWriter, ProbeRecorder, Progress
 from .case import Case
 from .errors import BlowUp, Interrupted, OutputError
@@ -86,7 +86,8 @@ class Simulation:
         nu = case.largest_diffusivity
         ts = AdaptiveTimeStep(cfl=case.cfl, h=case.h, nu=nu)
         self.integrator = INTEGRATORS[case.integrator](ts)
-        self.integrator.setup(self.system)
+        self.scheme = self.system.scheme
+        self.scheme.setup(self.system, self.integrator)  # an explicit scheme steps through the integrator
         self.t = 0.0
         self.step = 0
         self.dt = 0.0
@@ -104,7 +105,7 @@ class Simulation:
             "lisse_version": __version__, "case": self.case.name, "fingerprint": case_fingerprint(self.case),
             "t": self.t, "step": self.step, "dt": self.dt, "dt_first": self.dt_first,
             "dt_min": self.dt_min if np.isfinite(self.dt_min) else None, "dt_max": self.dt_max,
-            "integrator": self.integrator.state(), "n_escaped": s.n_escaped, "n_bounced": s.n_bounced,
+            "integrator": self.scheme.state(), "n_escaped": s.n_escaped, "n_bounced": s.n_bounced,
             "loop_s": self.loop_s_before + self._loop_s_now,
             "callbacks": {type(cb).__name__: cb.state() for cb in self.callbacks},
         }
@@ -140,7 +141,7 @@ class Simulation:
         self.dt_min = meta["dt_min"] if meta["dt_min"] is not None else np.inf
         self.dt_max = meta["dt_max"]
         self.loop_s_before = float(meta["loop_s"])
-        self.integrator.set_state(meta["integrator"])
+        self.scheme.set_state(meta["integrator"])
         s = self.system
         s.n_escaped = int(meta["n_escaped"])
         s.n_bounced = int(meta.get("n_bounced", 0))
@@ -199,12 +200,14 @@ class Simulation:
         recorder.io_s = 0.0
         if writer is not None:
             writer.io_s = 0.0
-        good = self._snapshot() if health.check(system.particles, case.rho0, system.density_bounds()) is None else None
+        backend = system.backend
+        bounds = system.density_bounds()
+        good = self._snapshot() if backend.health(system.particles, bounds) is None else None
         t_wall0 = time.perf_counter()
         t_first = None
         while self.t < case.t_end * (1 - 1e-12):
             system.begin_step()
-            dt = self.integrator.step(system, self.t, case.t_end - self.t)
+            dt = self.scheme.step(system, self.t, case.t_end - self.t)
             system.end_step(dt)
             self.dt = dt
             self.t += dt
@@ -216,7 +219,7 @@ class Simulation:
             self.dt_max = max(self.dt_max, dt)
             if t_first is None:
                 t_first = time.perf_counter()
-            report = health.check(system.particles, case.rho0, system.density_bounds())
+            report = backend.health(system.particles, bounds)
             if report is None and not (dt >= 1e-6 * self.dt_first or self.t >= case.t_end * (1 - 1e-12)):
                 report = {"cause": f"time step {dt:.3g} s fell below 1e-6 of the first step's {self.dt_first:.3g} s",
                           "n_bad": 0, "particles": []}
@@ -250,8 +253,8 @@ class Simulation:
         ps = system.particles
         return {
             "case": case.name, "dim": case.dim, "dp": case.dp, "h": case.h, "kernel": case.kernel,
-            "integrator": case.integrator, "evaluations_per_step": self.integrator.evaluations_per_step,
-            "scheme": case.scheme, "c0": case.sound_speed if case.scheme == "wcsph" else None, "cfl": case.cfl, "alpha": case.alpha, "delta": case.delta,
+            "integrator": case.integrator, "evaluations_per_step": self.scheme.evaluations_per_step,
+            "scheme": case.scheme, "c0": system.scheme.sound_speed(case), "cfl": case.cfl, "alpha": case.alpha, "delta": case.delta,
             "density": case.density, "boundary": case.boundary,
             "n_fluid": system.n_fluid0, "n_boundary": system.n_wall, "n_fluid_final": system.n_fluid,
             "steps": self.step, "t_end": self.t,
@@ -272,7 +275,9 @@ class Simulation:
 
     # -- early stops ------------------------------------------------------------------------
     def _snapshot(self):
-        return ({k: a.copy() for k, a in self.system.particles.fields.items()}, self._meta(), self._arrays())
+        """The last good state: the particle fields (copied by the backend into buffers it keeps), the meta
+        data and the arrays of a checkpoint."""
+        return (self.system.backend.save_good(self.system.particles.fields), self._meta(), self._arrays())
 
     def _blow_up(self, out_path, report, good):
         report = {"t": self.t, "step": self.step, "dt": self.dt, **report}

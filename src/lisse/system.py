@@ -1,57 +1,45 @@
-"""The System: particles, the scheme, the wall model and the neighbour search of one case.
+"""The System: particles, the scheme, the wall treatments and the neighbour search of one case.
 
-It is what the integrator advances: `rates(t)` sorts the particles by cell and returns their
-rates of change, `constrain(t)` applies the wall model, `begin_step()` takes out particles that
-left the domain. It knows the case's geometry (for counting escapes and wall crossings) but no
-time-stepping.
+It is what a scheme advances: `rates(t)` sorts the particles by cell and returns their rates of
+change, `constrain(t)` applies the wall treatments and prescribed wall motion, `begin_step()`
+takes out particles that left the domain. It knows the case's geometry (for counting escapes
+and wall crossings) but no time-stepping. The scheme comes from the registry
+`lisse.schemes.SCHEMES` and each wall treatment from `lisse.boundaries.BOUNDARIES`: System
+names none of them; what runs per step on the particles outside the schemes' loops goes
+through `backend` (backends/cpu.py).
 """
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
 
-from .boundaries import DynamicBoundary
+from .backends import CpuBackend
+from .boundaries import BOUNDARIES
+from .boundaries.dynamic import layers as wall_layers
 from .boundaries.no_slip import mirror_offsets
-from .boundaries.mirror import MirrorImages, MirrorTank
 from .boundaries.periodic import PeriodicImages
-from .boundaries.repulsive import RepulsiveWall, surface_points
 from .case import Case
 from .case.flows import FLOWS
+from .errors import CaseError
 from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
 from .neighbours.verlet_list import MAX_BYTES as LIST_MAX_BYTES
 from .neighbours.verlet_list import VerletList, list_bytes
 from .particles import FLUID, WALL, ParticleSet
-from .physics.density import Continuity, Summation
-from .physics.diffusion import DeltaSPH
-from .physics.eos import Tait
 from .physics.conduction import HeatConduction, conduction_rates
 from .physics.shifting import ParticleShifting, shifting_displacement
-from .physics.viscosity import ArtificialViscosity, LaminarViscosity
-from .schemes.wcsph import WCSPH
-
-
-@njit(cache=True, parallel=True)
-def count_outside(x, kind, lo, hi, dim):
-    """Number of fluid particles outside the box [lo, hi]."""
-    n = 0
-    for i in prange(x.shape[0]):
-        out = 0
-        for d in range(dim):
-            out |= (x[i, d] < lo[d]) | (x[i, d] > hi[d])
-        n += out & (kind[i] == 0)
-    return n
-
+from .schemes import SCHEMES
 
 MAX_PARTICLES = 5e7  # about 20 GiB of particle data
 MAX_CELLS = 2e8
 
 
-def _vec3(v, dim):
-    out = np.zeros(3)
-    out[:dim] = v
-    return out
+def treatments_of(case: Case) -> list:
+    """One object per wall treatment the case uses (registry order), each given its walls."""
+    walls: dict[str, list] = {}
+    for k, w in enumerate(case.walls):
+        walls.setdefault(w.boundary or case.boundary, []).append((k, w))
+    return [cls(case, walls[name]) for name, cls in BOUNDARIES.items() if name in walls]
 
 
 class System:
@@ -59,45 +47,19 @@ class System:
         self.case = case
         self.dim = dim = case.dim
         self.dp = dp = case.dp
-        kernel = get_kernel(case.kernel)
-        laminar = LaminarViscosity(case.nu) if case.viscosity == "laminar" else None
-        treatments = [w.boundary or case.boundary for w in case.walls]
-        self.ghost_walls = "ghost" in treatments
-        self.repulsive_walls = "repulsive" in treatments
-        if case.scheme == "gas":
-            from .schemes.gas import GasScheme
-
-            self.scheme = GasScheme(kernel=kernel, h_over_dp=case.h_over_dp, dp=dp, rho0=case.rho0, dim=dim,
-                                    gamma=case.gamma, gravity=_vec3(case.gravity, dim),
-                                    viscosity=ArtificialViscosity(case.alpha, case.beta),
-                                    heat=(case.heat_g1, case.heat_g2), adaptive_h=case.adaptive_h)
-        elif case.scheme == "tvf":
-            from .schemes.tvf import TransportVelocity
-
-            self.scheme = TransportVelocity(kernel=kernel, h=case.h, rho0=case.rho0, c0=case.sound_speed, dim=dim,
-                                            nu=case.nu if laminar is not None else 0.0,
-                                            background=case.background_pressure, gravity=_vec3(case.gravity, dim))
-        else:
-            eos = Tait(case.rho0, case.sound_speed, background=case.background_pressure)
-            self.scheme = WCSPH(
-                kernel=kernel, h=case.h, eos=eos, dim=dim, gravity=_vec3(case.gravity, dim),
-                viscosity=ArtificialViscosity(case.alpha, case.beta),
-                diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
-                density=Summation() if case.density == "summation" else Continuity(),
-                laminar=laminar, ghost_walls=self.ghost_walls,
-                repulsive=RepulsiveWall(case.repulsion_strength) if self.repulsive_walls else None,
-            )
+        self.treatments = treatments_of(case)
+        self._treatment_of = {k: t for t in self.treatments for k, _ in t.walls}  # wall index -> treatment
+        self.scheme = SCHEMES[case.scheme].from_case(case, self.treatments)
         self.conduction = HeatConduction(case.diffusivity) if case.diffusivity > 0 else None
         self.shifting = ParticleShifting(case.shifting) if case.shifting > 0 else None
-        self.boundary = DynamicBoundary()
-        self.layers = self.boundary.layers(self.scheme.radius, dp)
+        self.layers = wall_layers(self.scheme.radius, dp)
         self.particles = self._make_particles()
         self.scalars = tuple(self.scheme.scalars) + (("T",) if self.conduction is not None else ())
         self.scalar_rates: dict[str, np.ndarray] = {}
         # fluid density recomputed by summation at each evaluation: integrators leave it alone
         self.summed_density = "rho" in self.scheme.writes
-        # particles move with a transport velocity (the tvf scheme): the integrator adds dt/2 a~ to the drift
-        self.transport = getattr(self.scheme, "transport", False)
+        # the least density of a wall particle after an update (dynamic walls: rho0), applied by the integrators
+        self.wall_rho_floor = max([t.wall_density_floor() for t in self.treatments], default=-np.inf)
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
@@ -107,32 +69,27 @@ class System:
             try:
                 self.periodic = PeriodicImages(case.periodic, lo, hi, self.scheme.radius, dim)
             except ValueError as e:
-                from .case import CaseError
-
                 raise CaseError(str(e)) from None
             self.periodic.wrap(self.particles.x)
-        mirror_walls = [(k, w) for k, w in enumerate(case.walls) if (w.boundary or case.boundary) == "mirror"]
-        # A Verlet list for the WCSPH loop where the set the loops see is the particles themselves
-        # (periodic and mirror images are made anew at every evaluation) and the list fits in
-        # memory; its cells reach the list's radius, so they stay valid between builds
-        # (neighbours/verlet_list.py).
+        imaging = [t for t in self.treatments if t.makes_images]
+        # A Verlet list for the scheme's loop where it takes one, the set the loops see is the
+        # particles themselves (periodic and mirror images are made anew at every evaluation) and
+        # the list fits in memory; its cells reach the list's radius, so they stay valid between
+        # builds (neighbours/verlet_list.py).
         self.pairs = None
-        if (isinstance(self.scheme, WCSPH) and not case.periodic and not mirror_walls
+        if (self.scheme.uses_pair_list and not case.periodic and not imaging
                 and list_bytes(self.particles.n, dim, self.scheme.radius, dp) <= LIST_MAX_BYTES):
             self.pairs = VerletList(self.scheme.radius)
             self.particles.add_field("x_list", self.particles.x.copy())  # positions at the list's build
         grid = Grid.covering(lo, hi, self.pairs.reach if self.pairs is not None else self.scheme.radius, dim)
         if grid.n_cells > MAX_CELLS:
-            from .case import CaseError
-
             raise CaseError(f"dp: {dp!r} with a domain of {np.round(hi - lo, 6).tolist()} m needs {grid.n_cells:.3g} "
                             f"cells, more than {MAX_CELLS:.0e}; use a larger dp")
         self.cell_list = CellList(grid)
         self.cell_list.pairs = self.pairs
-        self.mirror = None
-        tanks = [MirrorTank(k, w.body, w.slip_model(case.viscosity) == "no-slip") for k, w in mirror_walls]
-        if tanks:
-            self.mirror = MirrorImages(tanks, self.scheme.radius, dim, grid)
+        # the image set the loops see instead of the particles (periodic axes, or a treatment's images)
+        self.wall_images = imaging[0].images_for(self, grid) if imaging else None
+        self.images = self.periodic if self.periodic is not None else self.wall_images
         self._radius0 = self.scheme.radius
         self.bulk_neighbours = self._bulk_neighbours()
         self.n_escaped = 0
@@ -141,12 +98,11 @@ class System:
         self.escaped_ids: list[int] = []
         self.crossed_ids: set[int] = set()
         self.total_mass0 = float(self.particles.mass.sum())
+        self.backend = CpuBackend(self)
 
     # -- construction -----------------------------------------------------------------------
     def _guard_size(self) -> None:
         """Refuse, before allocating, a case whose particles or cells would not fit in memory."""
-        from .case import CaseError
-
         case, dim, dp = self.case, self.dim, self.dp
         vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
         for w in (wall.body for wall in case.walls):
@@ -175,7 +131,6 @@ class System:
             if case.jitter > 0:
                 pts = pts + rng.uniform(-case.jitter, case.jitter, pts.shape) * spacing
             if len(pts) == 0:
-                from .case import CaseError
                 raise CaseError(f"fluids: block {b.shape} holds no particle at dp = {dp}")
             vel = np.zeros((len(pts), dim))
             if b.velocity:
@@ -199,24 +154,18 @@ class System:
         fluid_x = np.concatenate(xs)
         mirrors = [np.zeros((len(fluid_x), 3))]
         movers = [np.full(len(fluid_x), -1, dtype=np.int16)]
-        ghosts = [np.zeros(len(fluid_x), dtype=np.int8)]
-        reps = [np.zeros(len(fluid_x), dtype=np.int8)]
+        flags = {t.flag: [np.zeros(len(fluid_x), dtype=np.int8)] for t in self.treatments if t.flag is not None}
         slips = [np.zeros(len(fluid_x), dtype=np.int8)]
         self.motions = []  # prescribed wall motions; particle field "motion" indexes them
-        for wall in case.walls:
+        for k, wall in enumerate(case.walls):
             w = wall.body
-            treatment = wall.boundary or case.boundary
-            if treatment == "repulsive":
-                pts = surface_points(w, dp)
-            elif treatment == "mirror":  # no wall particles: images of the fluid (boundaries/mirror.py)
-                pts = np.zeros((0, dim))
-            else:
-                pts = w.fill(dp, w.layers or self.layers) if isinstance(w, Tank) else w.fill(dp)
-            reps.append(np.full(len(pts), treatment == "repulsive", dtype=np.int8))
+            treatment = self._treatment_of[k]
+            pts = treatment.wall_points(w, dp, self.layers)
+            for flag, parts in flags.items():  # each treatment's flag on its own particles
+                parts.append(np.full(len(pts), flag == treatment.flag, dtype=np.int8))
             slips.append(np.full(len(pts), wall.slip_model(case.viscosity) == "free-slip", dtype=np.int8))
             mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
             movers.append(np.full(len(pts), len(self.motions) if wall.motion is not None else -1, dtype=np.int16))
-            ghosts.append(np.full(len(pts), treatment == "ghost", dtype=np.int8))
             if wall.motion is not None:
                 self.motions.append(wall.motion)
             rho = np.full(len(pts), case.rho0)
@@ -245,13 +194,12 @@ class System:
         if self.conduction is not None:
             ps.add_field("T", np.concatenate(temps))
             ps.add_field("conducts", np.concatenate(conducts))
-        if self.ghost_walls:  # walls whose pressure comes from the fluid, and their acceleration
-            ps.add_field("ghost", np.concatenate(ghosts))
-            ps.add_field("wall_acc", np.zeros((ps.n, 3)))
+        for flag, parts in flags.items():  # which wall particles each treatment owns (boundaries/)
+            ps.add_field(flag, np.concatenate(parts))
+        for t in self.treatments:
+            t.add_fields(ps)
         if case.viscosity == "laminar" and any(w.slip == "free-slip" for w in case.walls):
             ps.add_field("free_slip", np.concatenate(slips))  # walls without shear (boundaries/no_slip.py)
-        if self.repulsive_walls:  # wall particles that push by a force (boundaries/repulsive.py)
-            ps.add_field("rep", np.concatenate(reps))
         if self.motions:  # moving walls: each particle's motion and its position at t = 0
             ps.add_field("motion", np.concatenate(movers))
             ps.add_field("body_x", ps.x.copy())
@@ -316,46 +264,52 @@ class System:
 
     def rates(self, t: float):
         """The rates (acc, drho) of every particle; the rates of the other integrated fields
-        (`scalars`: temperature, internal energy) go into `scalar_rates`."""
+        (`scalars`: temperature, internal energy) go into `scalar_rates`, and what the scheme
+        keeps of its evaluation (`kept_fields`) into the particle fields."""
         self._ensure_reach()
         ps = self.particles
-        view, cl, sync, restrict = self._neighbour_set(
+        view, cl, images = self._neighbour_set(
             self.scheme.reads + (("T", "conducts") if self.conduction is not None else ())
             + (("free_slip",) if "free_slip" in ps.fields else ()))
+        sync = images.sync if images is not None else None
         acc, drho = self.scheme.rates(view, cl, sync=sync)
-        if view is not ps:
+        if images is None:
+            restrict = _same
+        else:
+            restrict = images.restrict
             for name in self.scheme.writes:  # fields the scheme recomputes (summation density, h)
-                self.periodic.restrict(view.fields[name], out=ps.fields[name])
+                images.restrict(view.fields[name], out=ps.fields[name])
         self.scalar_rates = {k: restrict(a) for k, a in self.scheme.scalar_rates.items()}
-        if self.transport:
-            self.transport_acc = restrict(self.scheme.transport_acc)
+        for name, a in self.scheme.kept_fields().items():
+            ps.fields[name][:] = restrict(a)
         if self.conduction is not None:
             self.scalar_rates["T"] = restrict(self._conduction(view, cl))
         return restrict(acc), restrict(drho)
 
     def _neighbour_set(self, names):
         """The particles sorted by cell, as the compiled loops are to see them, with their cell
-        list: (set, cell_list, sync, restrict). With periodic axes the set is the real particles
-        plus their images (fields `names`), sync gives images their real particle's values and
-        restrict keeps the real particles' rows; without, the set is the particles themselves."""
+        list and image set: (set, cell_list, images). With periodic axes or mirror walls the set
+        is the particles plus their images (fields `names`): images.sync gives images their
+        source particle's values, images.restrict keeps the particles' rows; without, the set is
+        the particles themselves and images is None."""
         ps = self.particles
-        if self.mirror is not None:
+        images = self.images
+        if images is None:
             self.sort()
-            m = self.mirror
-            return m.extend(ps, names, self), m.cell_list, m.sync, m.restrict
-        if self.periodic is None:
+            return ps, self.cell_list, None
+        if images is self.periodic:
+            images.wrap(ps.x)
             self.sort()
-            return ps, self.cell_list, None, lambda a: a
-        per = self.periodic
-        per.wrap(ps.x)
+            return images.extend(ps, names), images.cell_list, images
         self.sort()
-        return per.extend(ps, names), per.cell_list, per.sync, per.restrict
+        return images.extend(ps, names, self), images.cell_list, images
 
     def end_step(self, dt: float) -> None:
         """After a step: particle shifting, if the case asks for it (physics/shifting.py)."""
         if self.shifting is None:
             return
-        view, cl, _, restrict = self._neighbour_set(("v", "rho", "mass", "kind"))
+        view, cl, images = self._neighbour_set(("v", "rho", "mass", "kind"))
+        restrict = images.restrict if images is not None else _same
         cells, start, nx, ny, dim, reach = cl.args
         k, h = self.scheme.kernel, self.case.h
         dr = np.empty((view.n, 3))
@@ -379,14 +333,14 @@ class System:
         self.cell_list.pairs = self.pairs
         if self.periodic is not None:
             self.periodic = PeriodicImages(self.case.periodic, lo, hi, grown, self.dim)
+            self.images = self.periodic
 
     def restored(self) -> None:
         """After a checkpoint replaced the particle fields: bring derived state up to date.
         The cells and the Verlet list are built again from the positions of the list's last
         build (saved with the particles, still in their sorted order), so a resumed run uses the
         same pairs, and so the same sums, as an uninterrupted one."""
-        if "h" in self.particles.fields and hasattr(self.scheme, "h_max"):
-            self.scheme.h_max = float(self.particles.h.max())
+        self.scheme.restored(self.particles)
         self._ensure_reach()
         if self.pairs is not None:
             ps = self.particles
@@ -409,20 +363,23 @@ class System:
         return self.scheme.density_bounds(self.case.rho0)
 
     def constrain(self, t: float) -> None:
-        """The wall model, and prescribed wall motion: moving wall particles are put where their
-        motion has them at time t, with its velocity."""
+        """The wall treatments (reflections; the density floor of dynamic walls is applied by
+        the integrators' own updates), and prescribed wall motion: moving wall particles are put
+        where their motion has them at time t, with its velocity."""
         ps = self.particles
-        self.boundary.constrain(ps, self.case.rho0, t)
         self.t_now = t
-        if self.mirror is not None:
-            self.n_bounced += self.mirror.bounce(ps, self)
+        for treatment in self.treatments:
+            self.n_bounced += treatment.constrain(self, t)
+        if not self.motions:
+            return
+        wall_acc = ps.fields.get("wall_acc")  # walls whose pressure uses their acceleration (ghost walls)
         for k, m in enumerate(self.motions):
             sel = ps.motion == k
             X = ps.body_x[sel]
             ps.x[sel] = m.position(X, t)
             ps.v[sel] = m.velocity(X, t)
-            if self.ghost_walls:
-                ps.wall_acc[sel] = m.acceleration(X, t)
+            if wall_acc is not None:
+                wall_acc[sel] = m.acceleration(X, t)
             if hasattr(m, "rotate_vectors"):
                 ps.mirror[sel] = m.rotate_vectors(ps.body_mirror[sel], t)
 
@@ -448,10 +405,11 @@ class System:
 
     def wall_view(self):
         """(set, cell_list, p): the particles as the wall probes are to see them, with pressures:
-        with mirror walls, the particles and the fluid's images (the images carry the walls' load)."""
-        if self.mirror is None:
+        with walls made of images (mirror walls), the particles and the fluid's images (the
+        images carry the walls' load)."""
+        if self.wall_images is None:
             return self.particles, self.cell_list, self.scheme.p
-        view, cl, _, _ = self._neighbour_set(("v", "rho", "mass", "kind"))
+        view, cl, _ = self._neighbour_set(("v", "rho", "mass", "kind"))
         p = np.empty(view.n)
         self.scheme.eos.state(view.rho, p, np.empty(view.n))
         return view, cl, p
@@ -466,7 +424,7 @@ class System:
         if self.periodic is not None:
             self.periodic.wrap(ps.x)
         lo, hi = self.domain
-        if count_outside(ps.x, ps.kind, lo, hi, self.dim) == 0:
+        if self.backend.count_outside(ps, lo, hi) == 0:
             return
         x = ps.x[:, : self.dim]
         out = np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)
@@ -474,6 +432,7 @@ class System:
             self.escaped_ids.extend(int(i) for i in ps.id[out])
             self.n_escaped += int(out.sum())
             ps.keep(~out)
+            self.backend.resized()
 
     def note_wall_crossings(self) -> None:
         ps = self.particles
@@ -489,6 +448,14 @@ class System:
         self.sort()
         self.scheme.update_pressure(self.particles)
 
+    def describe_walls(self) -> str:
+        """The wall treatments in use, in a few words each (lisse check)."""
+        return "; ".join(t.describe(self) for t in sorted(self.treatments, key=lambda t: t.name))
+
     @property
     def n_fluid(self) -> int:
         return int(np.sum(self.particles.kind == FLUID))
+
+
+def _same(a):
+    return a

@@ -95,3 +95,15 @@ def test_mirror_needs_a_tank_and_no_periodic_axes():
                                          "slip": "sticky"}]))
     with pytest.raises(CaseError, match="mirror"):
         lisse.builtin_case("poiseuille", boundary="mirror")
+
+
+def test_mirror_walls_with_summation_density_keep_a_still_column():
+    """Mirror walls and summation density together (the densities are recomputed over the fluid
+    and its images, then kept for the fluid): the column stays still and hydrostatic."""
+    case = lisse.builtin_case("hydrostatic", dp=1 / 15, t_end=0.5, boundary="mirror", density="summation")
+    res = lisse.Simulation(case).run(None)
+    ps = res.system.particles
+    assert res.summary["n_escaped"] == 0 and res.summary["n_mirror_bounces"] == 0
+    assert np.sqrt((ps.v**2).sum(axis=1)).max() < 0.05 * np.sqrt(G * 1.0)
+    rho = ps.rho[ps.kind == FLUID]
+    assert abs(rho.mean() / RHO0 - 1.0) < 0.01  # summation with the images' support: no deficit at the walls

@@ -77,3 +77,26 @@ def test_gradient_factor_is_derivative_over_q(code):
         assert dfq(q) * q == pytest.approx(df(q), rel=1e-9, abs=1e-12)
     if code != 2:  # the quadratic kernel's slope does not vanish at 0
         assert np.isfinite(dfq(0.0)) and dfq(0.0) == pytest.approx(dfq(1e-4), rel=1e-3)
+
+
+@pytest.mark.parametrize("name", sorted(KERNELS))
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_kernel_code_names_its_shape_functions(name, dim):
+    """Each kernel's code (Kernel.codes) is the index of its own shape functions in
+    dispatch.SHAPES, so the compiled loops evaluate the kernel the case names."""
+    k = get_kernel(name)
+    f, df = k.shape(dim)
+    fk, dfk, _ = SHAPES[k.code(dim)]
+    assert fk is f and dfk is df
+
+
+def test_kernels_import_without_a_circle():
+    """base.py needs nothing from dispatch.py (base <- each kernel <- dispatch)."""
+    import ast
+    import inspect
+
+    import lisse.kernels.base as base
+
+    tree = ast.parse(inspect.getsource(base))
+    imported = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
+    assert "dispatch" not in imported and not any(m and m.endswith("dispatch") for m in imported)

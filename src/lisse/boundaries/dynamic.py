@@ -6,29 +6,29 @@ same equation of state, but they do not move: a fluid particle that approaches a
 the density, hence the pressure, of the wall particles near it and is pushed back.
 
 As in DualSPHysics, a wall particle's density is not allowed below rho0, so walls never pull
-fluid towards them.
+fluid towards them: the integrators' updates clamp it (`wall_density_floor`) in the same pass
+that integrates it.
 """
-from dataclasses import dataclass
-
 import numpy as np
-from numba import njit, prange
+
+from .base import WallTreatment, register_boundary
 
 
-@njit(cache=True, parallel=True)
-def _clamp_walls(rho, kind, rho0):
-    for i in prange(rho.shape[0]):
-        if kind[i] != 0 and rho[i] < rho0:
-            rho[i] = rho0
+def layers(support_radius: float, dp: float) -> int:
+    """Wall layers needed to fill the kernel support: ceil(support / dp)."""
+    return int(np.ceil(support_radius / dp - 1e-9))
 
 
-@dataclass(frozen=True)
-class DynamicBoundary:
-    name: str = "dynamic"
+@register_boundary
+class DynamicBoundary(WallTreatment):
+    """Layers of wall particles filling the kernel support; density by the continuity equation,
+    never below rho0."""
 
-    def constrain(self, ps, rho0: float, t: float) -> None:
-        _clamp_walls(ps.rho, ps.kind, rho0)
+    name = "dynamic"
 
-    @staticmethod
-    def layers(support_radius: float, dp: float) -> int:
-        """Wall layers needed to fill the kernel support: ceil(support / dp)."""
-        return int(np.ceil(support_radius / dp - 1e-9))
+    def wall_density_floor(self) -> float:
+        """The least density [kg/m^3] of a wall particle after each update: rho0."""
+        return self.case.rho0
+
+    def describe(self, system) -> str:
+        return f"dynamic, {system.layers} layers"

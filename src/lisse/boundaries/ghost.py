@@ -12,19 +12,13 @@ p = p_b. Velocities for the viscous term are the no-slip extension of boundaries
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from numba import njit, prange
 
 from ..kernels.dispatch import shape_f
 from ..neighbours.cell_list import offsets, row_range
 from ..row_ranges import ROWS, serial_rows
-
-
-@dataclass(frozen=True)
-class GhostWall:
-    name: str = "ghost"
+from .base import WallTreatment, register_boundary
 
 
 @njit(**serial_rows(True))
@@ -82,3 +76,34 @@ def ghost_wall_state(x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dta
         lo = np.int64(chunk) * ROWS
         _ghost_wall_state_rows(lo, min(lo + ROWS, n_rows), x, rho, p, kind, ghost, wall_acc, cells, start, nx, ny, dtag,
                                reach, ktag, inv_h, r2max, g, rho0, b, gamma, pb)
+
+
+@register_boundary
+class GhostWall(WallTreatment):
+    """Layers of wall particles whose pressure and density are set from the fluid before the
+    pressure terms (Adami et al. 2012, eq. 27); their density is not integrated."""
+
+    name = "ghost"
+    flag = "ghost"
+    reads = ("ghost", "wall_acc")
+
+    def add_fields(self, ps) -> None:
+        ps.add_field("wall_acc", np.zeros((ps.n, 3)))  # the wall's acceleration (moving walls), m/s^2
+
+    def pressure_pass(self, scheme, view, cl, sync) -> None:
+        """p and rho of every ghost wall particle of `view` from the fluid around it."""
+        cells, start, nx, ny, dim, reach = cl.args
+        e = scheme.eos
+        h = scheme.h
+        ghost_wall_state(view.x, view.rho, scheme.p, view.kind, view.ghost, view.wall_acc, cells, start, nx, ny,
+                         (0,) * dim, reach, scheme.kernel.tag(dim), 1.0 / h, scheme.radius**2, scheme.gravity, e.rho0,
+                         e.b, e.gamma, e.background)
+        if sync is not None:
+            sync(scheme.p, view.rho)
+
+    def after_rates(self, scheme, view) -> None:
+        """A ghost wall's density is set from the fluid, not integrated."""
+        scheme.drho[view.ghost.astype(np.bool_)] = 0.0
+
+    def describe(self, system) -> str:
+        return f"ghost, {system.layers} layers"

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..neighbours import CellList
 from ..particles import FLUID, IMAGE
+from .base import WallTreatment, register_boundary
 from .image_set import FieldView, ImageSet
 
 
@@ -126,7 +127,8 @@ class MirrorImages(ImageSet):
 
     def extend(self, ps, names, system) -> FieldView:
         """The particles of `ps` and the fluid's images, sorted by cell: fields `names`, x and v.
-        Images have kind IMAGE and zero wall-only fields (no-slip offsets, ghost and repulsive flags)."""
+        Images have kind IMAGE and their source's other fields (images are of fluid particles, so
+        wall-only fields such as no-slip offsets and wall flags are 0)."""
         src, xi, vi = self.images(ps, system)
         n = ps.n
         idx = np.concatenate([np.arange(n), src])
@@ -145,9 +147,45 @@ class MirrorImages(ImageSet):
                 a[~real] = vi[order[~real] - n]
             elif name == "kind":
                 a[~real] = IMAGE
-            elif name in ("mirror", "ghost", "rep", "wall_acc", "free_slip"):
-                a[~real] = 0
-            fields[name] = a
+            fields[name] = a  # (wall-only fields, 0 on fluid particles, are 0 on their images too)
         fields["x"] = xe
         self._index(idx, real)
         return FieldView(fields)
+
+
+@register_boundary
+class MirrorWalls(WallTreatment):
+    """No wall particles: the fluid near a tank's faces is reflected into images before each
+    evaluation (MirrorImages), and a particle that crossed a face is put back."""
+
+    name = "mirror"
+    makes_images = True
+
+    @classmethod
+    def validate(cls, case, k: int, wall) -> None:
+        from ..errors import CaseError
+        from ..geometry import Tank
+
+        if not isinstance(wall.body, Tank):
+            raise CaseError(f"walls[{k}].boundary: got {cls.name!r}; allowed: dynamic, ghost or repulsive for a wall "
+                            "that is not a tank (images are reflected in a tank's faces)")
+        if type(wall.motion).__name__ == "Rotation":
+            raise CaseError(f"walls[{k}].motion: got 'rotation'; allowed: no rotation for a mirror wall (its faces "
+                            "stay axis-aligned)")
+        if case.periodic:
+            raise CaseError(f"boundary: got {cls.name!r}; allowed: another treatment in a case with periodic axes")
+
+    def wall_points(self, body, dp: float, layers: int):
+        return np.zeros((0, self.case.dim))
+
+    def images_for(self, system, grid) -> MirrorImages:
+        """The image set the loops see, on the System's cell grid."""
+        tanks = [MirrorTank(k, w.body, w.slip_model(self.case.viscosity) == "no-slip") for k, w in self.walls]
+        self.images = MirrorImages(tanks, system.scheme.radius, self.case.dim, grid)
+        return self.images
+
+    def constrain(self, system, t: float) -> int:
+        return self.images.bounce(system.particles, system)
+
+    def describe(self, system) -> str:
+        return "mirror: images, no particles"

@@ -26,6 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .base import WallTreatment, register_boundary
+
 BETA = 3.0  # fluid spacing over wall-particle spacing
 
 
@@ -47,6 +49,17 @@ def repulsion_shape(q):
     t = 2.0 - q
     t2 = t * t
     return 1.77 / 32.0 * (1.0 + 2.5 * q + 2.0 * q * q) * t2 * t2 * t
+
+
+@njit(cache=True, inline="always")
+def repulsive_pair(rr, mb, ma, rho_a, visc, fab, k_rep, inv_hr):
+    """The acceleration of fluid particle a by repulsive wall particle b, over r_ab: the force of
+    the module docstring and the artificial viscosity -m_b Pi_ab grad W with rho_b = rho_a.
+    rr = |r_ab|^2 [m^2], visc the pair's viscous factor [m^2/s^2] (schemes/wcsph._pair), fab =
+    (dW/dr) / r [1/m^(d+2)], k_rep = K / beta^(d-1), inv_hr = 2 / R. Multiply by r_ab."""
+    s = -mb * visc / rho_a * fab
+    s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mb / (ma + mb)
+    return s
 
 
 def _face_grid(lo, hi, spacing):
@@ -79,3 +92,39 @@ def surface_points(body, dp: float, beta: float = BETA) -> np.ndarray:
         else:
             on_face |= on_lo | on_hi
     return pts[on_face]
+
+
+@register_boundary
+class RepulsiveWalls(WallTreatment):
+    """One layer of particles on a tank's or a box's surface, dp / beta apart, that push the
+    fluid by the force of the module docstring (no density, no pressure)."""
+
+    name = "repulsive"
+    flag = "rep"
+    reads = ("rep",)
+
+    def __init__(self, case, walls):
+        super().__init__(case, walls)
+        self.model = RepulsiveWall(case.repulsion_strength)
+
+    @classmethod
+    def validate(cls, case, k: int, wall) -> None:
+        from ..errors import CaseError
+        from ..geometry import Box, Tank
+
+        if not isinstance(wall.body, (Tank, Box)):
+            raise CaseError(f"walls[{k}].boundary: got {cls.name!r}; allowed: dynamic or ghost for a wall that is "
+                            "neither a tank nor a box")
+        if case.density == "summation":
+            raise CaseError(f"density: got {case.density!r}; allowed: continuity with repulsive walls (their "
+                            "particles, dp/3 apart, carry no density)")
+
+    def wall_points(self, body, dp: float, layers: int):
+        return surface_points(body, dp, self.model.beta)
+
+    def pair_flags(self, view, scheme):
+        """(flags, K / beta^(d-1) [m^2/s^2], 2 / R [1/m]) for the pair loop."""
+        return view.rep, self.model.factor(scheme.dim), 2.0 / scheme.radius
+
+    def describe(self, system) -> str:
+        return f"repulsive, one layer dp/{self.model.beta:g} apart"

@@ -10,21 +10,17 @@ import math
 from dataclasses import MISSING, dataclass, field, fields, replace
 from typing import Any
 
+from ..boundaries import BOUNDARIES
+from ..errors import CaseError
 from ..geometry import Box, Shape, Tank
 from ..integrators import INTEGRATORS
 from ..kernels import KERNELS
+from ..schemes import SCHEMES
 
 DENSITY_MODELS = ("continuity", "summation")
-BOUNDARY_MODELS = ("dynamic", "ghost", "repulsive", "mirror")
-LIQUID_ONLY = ("ghost", "repulsive", "mirror")  # treatments that need the wcsph scheme
 VISCOSITY_MODELS = ("artificial", "laminar")
 SLIPS = ("free-slip", "no-slip")
-SCHEMES = ("wcsph", "tvf", "gas")
 AXES = ("x", "y", "z")
-
-
-class CaseError(ValueError):
-    """A case that cannot be run: the message names the field, the value and what is allowed."""
 
 
 @dataclass(frozen=True)
@@ -109,12 +105,12 @@ class Case:
     boundary: str = opt("dynamic", "", "wall treatment of every wall without its own `boundary`: dynamic "
                         "(dynamic boundary particles), ghost (pressure extrapolated from the fluid, Adami et al. "
                         "2012), repulsive (one layer of particles pushing by a force, Monaghan & Kajtar 2009) or "
-                        "mirror (images of the fluid reflected in a tank's faces); " + ", ".join(BOUNDARY_MODELS))
+                        "mirror (images of the fluid reflected in a tank's faces); " + ", ".join(BOUNDARIES))
     repulsion_k: float | None = opt(None, "m^2/s^2", "strength K of repulsive walls (Monaghan & Kajtar 2009); "
                                     "default |g| H, H the deepest block's height (0.01 c0^2 without gravity)")
     scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait), tvf (the transport-"
                       "velocity formulation of Adami et al. 2013, for closed or periodic flows) or gas (ideal gas, "
-                      "summation density, energy equation)")
+                      "summation density, energy equation); " + ", ".join(SCHEMES))
     viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
                          "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
     nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
@@ -172,8 +168,8 @@ class Case:
             bad("kernel", self.kernel, ", ".join(sorted(KERNELS)))
         if not isinstance(self.density, str) or self.density not in DENSITY_MODELS:
             bad("density", self.density, ", ".join(DENSITY_MODELS))
-        if not isinstance(self.boundary, str) or self.boundary not in BOUNDARY_MODELS:
-            bad("boundary", self.boundary, ", ".join(BOUNDARY_MODELS))
+        if not isinstance(self.boundary, str) or self.boundary not in BOUNDARIES:
+            bad("boundary", self.boundary, ", ".join(BOUNDARIES))
         if not isinstance(self.scheme, str) or self.scheme not in SCHEMES:
             bad("scheme", self.scheme, ", ".join(SCHEMES))
         if not isinstance(self.viscosity, str) or self.viscosity not in VISCOSITY_MODELS:
@@ -195,8 +191,6 @@ class Case:
             bad("domain", self.domain, f"a {self.dim}D box")
         if not isinstance(self.integrator, str) or self.integrator not in INTEGRATORS:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
-        if self.scheme == "tvf" and self.integrator != "leapfrog":
-            bad("integrator", self.integrator, "leapfrog with scheme = \"tvf\" (it moves particles with the transport velocity)")
         if not isinstance(self.frames, int) or self.frames < 1:
             bad("frames", self.frames, "an integer >= 1")
         for name in ("probe_every", "checkpoint_every"):
@@ -217,8 +211,8 @@ class Case:
                 bad(f"walls[{k}].velocity", w.velocity, f"{self.dim} components")
             if w.slip is not None and w.slip not in SLIPS:
                 bad(f"walls[{k}].slip", w.slip, ", ".join(SLIPS))
-            if w.boundary is not None and w.boundary not in BOUNDARY_MODELS:
-                bad(f"walls[{k}].boundary", w.boundary, ", ".join(BOUNDARY_MODELS))
+            if w.boundary is not None and w.boundary not in BOUNDARIES:
+                bad(f"walls[{k}].boundary", w.boundary, ", ".join(BOUNDARIES))
             if w.motion is not None and w.velocity:
                 bad(f"walls[{k}].velocity", w.velocity, "no velocity with a motion (the motion gives it)")
             if w.motion is not None and type(w.motion).__name__ == "Rotation" and self.dim != 2:
@@ -231,29 +225,17 @@ class Case:
                     bad(f"fluids[{k}].flow", b.flow, ", ".join(FLOWS))
             if b.density is not None and not (math.isfinite(b.density) and b.density > 0):
                 bad(f"fluids[{k}].density", b.density, "a finite number > 0")
-            if b.pressure is not None and not (math.isfinite(b.pressure) and (b.pressure > 0 or self.scheme != "gas")):
+            if b.pressure is not None and not math.isfinite(b.pressure):
                 bad(f"fluids[{k}].pressure", b.pressure, "a finite number (> 0 for a gas)")
-        if self.scheme == "gas":
-            for k, b in enumerate(self.fluids):
-                if b.pressure is None:
-                    bad(f"fluids[{k}].pressure", None, "an initial pressure for each block of the gas scheme")
+        scheme = SCHEMES[self.scheme]
+        scheme.validate(self)  # the scheme's own rules (schemes/)
         for k, w in enumerate(self.walls):
             treatment = w.boundary or self.boundary
-            if self.scheme != "wcsph" and treatment in LIQUID_ONLY:
-                bad("boundary", treatment, f"dynamic with scheme = {self.scheme!r} ({treatment} walls need the "
-                    "wcsph scheme)")
-            if treatment == "repulsive" and not isinstance(w.body, (Tank, Box)):
-                bad(f"walls[{k}].boundary", treatment, "dynamic or ghost for a wall that is neither a tank nor a box")
-            if treatment == "repulsive" and self.density == "summation":
-                bad("density", self.density, "continuity with repulsive walls (their particles, dp/3 apart, "
-                    "carry no density)")
-            if treatment == "mirror" and not isinstance(w.body, Tank):
-                bad(f"walls[{k}].boundary", treatment, "dynamic, ghost or repulsive for a wall that is not a tank "
-                    "(images are reflected in a tank's faces)")
-            if treatment == "mirror" and type(w.motion).__name__ == "Rotation":
-                bad(f"walls[{k}].motion", "rotation", "no rotation for a mirror wall (its faces stay axis-aligned)")
-        if self.periodic and any((w.boundary or self.boundary) == "mirror" for w in self.walls):
-            bad("boundary", "mirror", "another treatment in a case with periodic axes")
+            if treatment not in scheme.wall_treatments:
+                bad("boundary", treatment, f"{' or '.join(scheme.wall_treatments)} with scheme = {self.scheme!r} "
+                    f"({treatment} walls need a scheme that accepts them: "
+                    f"{', '.join(n for n, s in SCHEMES.items() if treatment in s.wall_treatments)})")
+            BOUNDARIES[treatment].validate(self, k, w)  # the treatment's own rules (boundaries/)
         if self.repulsion_k is not None and not (isinstance(self.repulsion_k, (int, float)) and
                                                  math.isfinite(self.repulsion_k) and self.repulsion_k > 0):
             bad("repulsion_k", self.repulsion_k, "a finite number > 0, or unset")
@@ -262,8 +244,6 @@ class Case:
             if k is not None and not (0 <= k < len(self.walls)):
                 bad(f"probe {p.name!r} follow", k, f"a wall index, 0 to {len(self.walls) - 1}" if self.walls
                     else "no follow: the case has no walls")
-        if self.c0 is None and self.g_norm == 0 and self.scheme != "gas":
-            bad("c0", None, "a speed of sound when there is no gravity")
 
     # -- derived quantities -----------------------------------------------------------------
     @property

@@ -7,7 +7,9 @@ from __future__ import annotations
 import dataclasses
 import inspect
 
+from ..boundaries import BOUNDARIES
 from ..geometry import Box, Circle, Cylinder, Polygon, StlSolid, Tank
+from ..schemes import SCHEMES
 from .model import Case
 from .toml_file import PROBE_KINDS
 
@@ -38,6 +40,18 @@ def reference_markdown() -> str:
         unit = f.metadata.get("unit", "") or ""
         doc = f.metadata.get("doc", "").replace("|", "\\|")
         out.append(f"| `{name}` | {_default(f)} | {unit} | {doc} |")
+    out += ["", "## Schemes and wall treatments", "",
+            "Each scheme (`scheme = ...`, the registry `lisse.schemes.SCHEMES`) reads the common fields "
+            "above (dp, kernel, h_over_dp, rho0, gravity, cfl, integrator, ...) and its own, and accepts "
+            "some of the wall treatments (`boundary = ...`, the registry `lisse.boundaries.BOUNDARIES`); "
+            "a case asking for another is refused.", "",
+            "| scheme | its own fields | wall treatments |", "|---|---|---|"]
+    for name, cls in SCHEMES.items():
+        own = ", ".join(f"`{o}`" for o in cls.options) or "-"
+        out.append(f"| `{name}` | {own} | {', '.join(cls.wall_treatments)} |")
+    out += ["", "| wall treatment | meaning |", "|---|---|"]
+    for name, cls in BOUNDARIES.items():
+        out.append(f"| `{name}` | {_first_paragraph(cls)} |")
     out += ["", "## Shapes", "",
             "A `[[fluid]]` table holds one shape key (and optionally `minus = [ {shape}, ... ]` to cut "
             "shapes out, `velocity = [...]` [m/s], `hydrostatic = true|false`, `density` [kg/m^3], "

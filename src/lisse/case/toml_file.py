@@ -49,13 +49,22 @@ else:  # pragma: no cover
 PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight,
                "max_height": MaxHeight, "max_speed": MaxSpeed, "kinetic_energy": KineticEnergy,
                "elevation": SurfaceElevation}
-_SCALAR_TYPES = {"name": str, "description": str, "dim": int, "dp": float, "t_end": float, "rho0": float,
-                 "coef_sound": float, "c0": float, "kernel": str, "h_over_dp": float, "density": str,
-                 "alpha": float, "delta": float, "boundary": str, "integrator": str, "cfl": float,
-                 "frames": int, "probe_every": float, "checkpoint_every": float, "scheme": str, "viscosity": str,
-                 "nu": float, "beta": float, "background_pressure": float, "shifting": float, "diffusivity": float,
-                 "gamma": float, "jitter": float, "heat_g1": float, "heat_g2": float, "adaptive_h": bool,
-                 "repulsion_k": float}
+_SCALARS = {"str": str, "int": int, "float": float, "bool": bool}
+
+
+def _scalar_types() -> dict:
+    """{field: type} of the Case's scalar fields, from the schema itself (case/model.py: a field
+    annotated str, int, float or bool, or one of these | None): what a TOML file may set at the
+    top level besides the tables, so the reader is never maintained beside the schema."""
+    out = {}
+    for f in fields(Case):
+        t = str(f.type).replace(" | None", "")
+        if t in _SCALARS:
+            out[f.name] = _SCALARS[t]
+    return out
+
+
+_SCALAR_TYPES = _scalar_types()
 _TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 

@@ -7,41 +7,70 @@ With the rates (a^n, D^n) kept from the end of the previous step:
   rates at x^{n+1} with the predicted v* = v^n + dt a^n, rho* = rho^n + dt D^n -> a^{n+1}, D^{n+1},
   kick:   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}, rho^{n+1} = rho^{n+1/2} + dt/2 D^{n+1}.
 Second order and time-reversible for the conservative forces; the viscous and diffusive terms
-see predicted values. With a transport velocity (the tvf scheme) the drift uses
-v~ = v^{n+1/2} + dt/2 a~^n instead of v^{n+1/2} (Adami, Hu & Adams 2013, sec. 3.3). Half the cost of the two-evaluation symplectic scheme.
+see predicted values. After the drift the scheme may add to it (`scheme.drift`: the transport
+velocity of the tvf scheme). A wall particle's density is kept at or above the system's
+`wall_rho_floor` in the same pass (dynamic walls). Half the cost of the two-evaluation
+symplectic scheme. The integrator knows no physics: it asks the system for rates and
+constraints, and runs its updates through the system's backend (backends/cpu.py).
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
+from ..row_ranges import ROWS, serial_rows
 
-@njit(cache=True, parallel=True)
-def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed):
+
+@njit(**serial_rows())
+def kick_drift_rows(lo, hi, x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor):
     h = 0.5 * dt
-    for i in prange(x.shape[0]):
+    for i in range(lo, hi):
         if summed and kind[i] == 0:  # fluid density by summation: recomputed, not integrated
             rho_half[i] = rho[i]
         else:
             rho_half[i] = rho[i] + h * drho_n[i]
             rho[i] = rho_half[i] + h * drho_n[i]
+            if kind[i] != 0 and rho[i] < floor:
+                rho[i] = floor
         for d in range(3):
             vh = v[i, d] + h * acc_n[i, d]
             v_half[i, d] = vh
             x[i, d] += dt * vh
             v[i, d] = vh + h * acc_n[i, d]
+    return 0
 
 
 @njit(cache=True, parallel=True)
-def _kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed):
+def kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor):
+    n = x.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        kick_drift_rows(lo, min(lo + ROWS, n), x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor)
+    return 0
+
+
+@njit(**serial_rows())
+def kick_rows(lo, hi, v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor):
     h = 0.5 * dt
-    for i in prange(v.shape[0]):
+    for i in range(lo, hi):
         if not (summed and kind[i] == 0):
             rho[i] = rho_half[i] + h * drho[i]
+            if kind[i] != 0 and rho[i] < floor:
+                rho[i] = floor
         drho_n[i] = drho[i]
         for d in range(3):
             v[i, d] = v_half[i, d] + h * acc[i, d]
             acc_n[i, d] = acc[i, d]
+    return 0
+
+
+@njit(cache=True, parallel=True)
+def kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor):
+    n = v.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        kick_rows(lo, min(lo + ROWS, n), v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor)
+    return 0
 
 
 class Leapfrog:
@@ -58,8 +87,6 @@ class Leapfrog:
         for name, like in (("v_half", ps.v), ("rho_half", ps.rho), ("acc_n", ps.v), ("drho_n", ps.rho)):
             if name not in ps.fields:
                 ps.add_field(name, np.zeros_like(like))
-        if system.transport and "acc_tv_n" not in ps.fields:  # the transport-velocity acceleration a~
-            ps.add_field("acc_tv_n", np.zeros_like(ps.v))
         for f in system.scalars:  # temperature, internal energy: kicked like the density
             for name in (f + "_half", f + "_rate_n"):
                 if name not in ps.fields:
@@ -73,6 +100,8 @@ class Leapfrog:
         self._limits = state.get("limits")
 
     def step(self, system, t: float, dt_max: float) -> float:
+        run = system.backend.each
+        scheme = system.scheme
         if not self._primed:
             acc, drho = system.rates(t)
             ps = system.particles
@@ -80,16 +109,13 @@ class Leapfrog:
             ps.drho_n[:] = drho
             for f, rate in system.scalar_rates.items():
                 ps.fields[f + "_rate_n"][:] = rate
-            if system.transport:
-                ps.acc_tv_n[:] = system.transport_acc
             self._limits = system.time_step_limits()
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
-        _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind, system.summed_density)
-        if system.transport:  # drift with v~ = v_half + dt/2 a~ (Adami et al. 2013), v~ - v for the extra stress
-            ps.v_shift[:] = 0.5 * dt * ps.acc_tv_n
-            ps.x[:] += dt * ps.v_shift
+        run(kick_drift, kick_drift_rows, ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind,
+            system.summed_density, system.wall_rho_floor)
+        scheme.drift(ps, dt)
         for f in system.scalars:
             a, half, rate = ps.fields[f], ps.fields[f + "_half"], ps.fields[f + "_rate_n"]
             half[:] = a + 0.5 * dt * rate
@@ -98,11 +124,10 @@ class Leapfrog:
         acc, drho = system.rates(t + dt)
         self._limits = system.time_step_limits()
         ps = system.particles
-        _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n, ps.kind, system.summed_density)
+        run(kick, kick_rows, ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n, ps.kind,
+            system.summed_density, system.wall_rho_floor)
         for f, rate in system.scalar_rates.items():
             ps.fields[f][:] = ps.fields[f + "_half"] + 0.5 * dt * rate
             ps.fields[f + "_rate_n"][:] = rate
-        if system.transport:
-            ps.acc_tv_n[:] = system.transport_acc
         system.constrain(t + dt)
         return dt

@@ -5,8 +5,12 @@ function of compact support q < support and sigma_d the normalisation in d = 1, 
 dimensions, so that the integral of W over space is 1. Its derivative is
 dW/dr = sigma_d / h^(d+1) * f'(q). Units: W in 1/m^d, dW/dr in 1/m^(d+1).
 
-The shape function f and its derivative are Numba-compiled functions; the compiled
-interaction loops take them as arguments, so each kernel gets its own specialised loop.
+The shape function f and its derivative are Numba-compiled functions. The compiled loops do not
+take them as arguments: they take the kernel's tag, whose length is the kernel's code, and
+dispatch.py picks the shape functions by that code at compile time. The codes are numbers
+given here with each kernel (dispatch.SHAPES lists the functions in that order, a test checks
+that the two agree), so this module needs nothing from dispatch.py: base <- each kernel <-
+dispatch, no circle.
 """
 from __future__ import annotations
 
@@ -37,6 +41,7 @@ class Kernel:
     reference: str = ""
     f_1d: Callable | None = field(default=None, repr=False)
     df_1d: Callable | None = field(default=None, repr=False)
+    codes: tuple[int, int] = (0, 0)  # the code of the shape in 1D and in 2D / 3D (dispatch.SHAPES)
 
     def shape(self, dim: int) -> tuple[Callable, Callable]:
         """The compiled pair (f, f') for this dimension (Wendland kernels differ in 1D)."""
@@ -46,9 +51,7 @@ class Kernel:
 
     def code(self, dim: int) -> int:
         """The internal number the compiled loops specialise on (see dispatch.py)."""
-        from .dispatch import code_of
-
-        return code_of(self.shape(dim)[0])
+        return self.codes[0] if dim == 1 else self.codes[1]
 
     def tag(self, dim: int) -> tuple:
         """What the compiled loops take to specialise on this kernel: a tuple of length code + 1

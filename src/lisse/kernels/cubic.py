@@ -42,4 +42,4 @@ def dfq(q):
 
 
 CUBIC = Kernel("cubic", 2.0, f, df, (1.0, 15.0 / (7.0 * math.pi), 3.0 / (2.0 * math.pi)),
-               "Monaghan & Lattanzio 1985; Liu & Liu 2003 eq. (3.6)")
+               "Monaghan & Lattanzio 1985; Liu & Liu 2003 eq. (3.6)", codes=(0, 0))

@@ -12,7 +12,8 @@ from numba import njit
 
 from . import cubic, gaussian, lucy, quadratic, quintic, wendland
 
-# The order defines the codes; Kernel.code() looks kernels up here. Each entry: f, f', f'/q.
+# The order is the codes' (Kernel.codes names each kernel's; tests/kernels check they agree).
+# Each entry: f, f', f'/q.
 SHAPES = (
     (cubic.f, cubic.df, cubic.dfq),
     (gaussian.f, gaussian.df, gaussian.dfq),
@@ -23,13 +24,6 @@ SHAPES = (
     (wendland.c4_f, wendland.c4_df, wendland.c4_dfq),
     (wendland.c4_f_1d, wendland.c4_df_1d, wendland.c4_dfq_1d),
 )
-
-
-def code_of(f) -> int:
-    for k, (fk, _, _) in enumerate(SHAPES):
-        if fk is f:
-            return k
-    raise KeyError(f)
 
 
 @njit(cache=True, inline="always")

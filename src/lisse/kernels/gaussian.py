@@ -41,4 +41,5 @@ GAUSSIAN = Kernel(
      1.0 / (math.pi * (1.0 - _E9)),
      1.0 / (4.0 * math.pi * (math.sqrt(math.pi) / 4.0 * math.erf(3.0) - 1.5 * _E9))),
     "Gingold & Monaghan 1977; Liu & Liu 2003 eq. (3.4), truncated at 3h and renormalised",
+    codes=(1, 1),
 )

@@ -39,4 +39,4 @@ def dfq(q):
 
 
 LUCY = Kernel("lucy", 2.0, f, df, (5.0 / 8.0, 5.0 / (4.0 * math.pi), 105.0 / (128.0 * math.pi)),
-              "Lucy 1977, support radius 2h")
+              "Lucy 1977, support radius 2h", codes=(3, 3))

@@ -34,4 +34,4 @@ def dfq(q):
 
 
 QUADRATIC = Kernel("quadratic", 2.0, f, df, (1.0, 2.0 / math.pi, 5.0 / (4.0 * math.pi)),
-                   "Johnson, Stryk & Beissel 1996; Liu & Liu 2003 eq. (3.9)")
+                   "Johnson, Stryk & Beissel 1996; Liu & Liu 2003 eq. (3.9)", codes=(2, 2))

@@ -50,4 +50,4 @@ def dfq(q):
 
 
 QUINTIC = Kernel("quintic", 3.0, f, df, (1.0 / 120.0, 7.0 / (478.0 * math.pi), 1.0 / (120.0 * math.pi)),
-                 "Morris, Fox & Zhu 1997 eq. (18); Liu & Liu 2003 eq. (3.11)")
+                 "Morris, Fox & Zhu 1997 eq. (18); Liu & Liu 2003 eq. (3.11)", codes=(4, 4))

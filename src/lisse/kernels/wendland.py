@@ -107,6 +107,6 @@ def c4_dfq_1d(q):
 
 
 WENDLAND_C2 = Kernel("wendland_c2", 2.0, c2_f, c2_df, (5.0 / 8.0, 7.0 / (4.0 * math.pi), 21.0 / (16.0 * math.pi)),
-                     "Wendland 1995; Dehnen & Aly 2012 table 1", lucy.f, lucy.df)
+                     "Wendland 1995; Dehnen & Aly 2012 table 1", lucy.f, lucy.df, codes=(3, 5))
 WENDLAND_C4 = Kernel("wendland_c4", 2.0, c4_f, c4_df, (3.0 / 4.0, 9.0 / (4.0 * math.pi), 495.0 / (256.0 * math.pi)),
-                     "Wendland 1995; Dehnen & Aly 2012 table 1", c4_f_1d, c4_df_1d)
+                     "Wendland 1995; Dehnen & Aly 2012 table 1", c4_f_1d, c4_df_1d, codes=(7, 6))

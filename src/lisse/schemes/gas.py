@@ -32,12 +32,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from ..kernels import Kernel
+from ..errors import CaseError
+from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.cell_list import offsets, row_range
 from ..physics.viscosity import ArtificialViscosity
 from ..row_ranges import ROWS, serial_rows
-from .wcsph import step_limits
+from .base import Scheme, register_scheme
+from .wcsph import _vec3, step_limits
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}
 
@@ -195,8 +197,9 @@ def _gas_limits(hs, c, mu_max, kind, alpha, beta):
     return dt
 
 
+@register_scheme
 @dataclass
-class GasScheme:
+class GasScheme(Scheme):
     """The compressible scheme (see the module docstring). h_over_dp is eta; heat = (g1, g2)."""
 
     kernel: Kernel
@@ -211,9 +214,45 @@ class GasScheme:
     adaptive_h: bool = True
     iterations: int = 3  # density / h iterations per evaluation (adaptive h)
 
+    name = "gas"
+    options = ("gamma", "alpha", "beta", "heat_g1", "heat_g2", "adaptive_h")
+    wall_treatments = ("dynamic",)
     scalars = ("e",)
     reads = ("v", "rho", "mass", "kind", "e", "h")
     writes = ("rho", "h")
+
+    @classmethod
+    def validate(cls, case) -> None:
+        for k, b in enumerate(case.fluids):
+            if b.pressure is None:
+                raise CaseError(f"fluids[{k}].pressure: got None; allowed: an initial pressure for each block of the "
+                                "gas scheme")
+            if not b.pressure > 0:
+                raise CaseError(f"fluids[{k}].pressure: got {b.pressure!r}; allowed: a finite number (> 0 for a gas)")
+
+    @classmethod
+    def from_case(cls, case, treatments) -> "GasScheme":
+        return cls(kernel=get_kernel(case.kernel), h_over_dp=case.h_over_dp, dp=case.dp, rho0=case.rho0, dim=case.dim,
+                   gamma=case.gamma, gravity=_vec3(case.gravity, case.dim),
+                   viscosity=ArtificialViscosity(case.alpha, case.beta), heat=(case.heat_g1, case.heat_g2),
+                   adaptive_h=case.adaptive_h)
+
+    def restored(self, ps) -> None:
+        """After a checkpoint: the largest h, which sets the neighbour search's reach."""
+        self.h_max = float(ps.h.max())
+
+    def preflight(self, system, report) -> float:
+        """The largest initial sound speed; returns cfl h / (c_max (1 + 1.2 alpha) + |v|_max)."""
+        case, ps = system.case, system.particles
+        self.update_pressure(ps)
+        c_max = float(self.c[ps.kind == 0].max())
+        v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
+        report.numbers.update(c_max=c_max)
+        report.lines.append(f"ideal gas (gamma = {case.gamma:g}): largest initial sound speed {c_max:.4g}")
+        return case.cfl * case.h / (c_max * (1 + 1.2 * case.alpha) + v_init)
+
+    def summary_line(self, case) -> str:
+        return f"ideal gas, gamma = {case.gamma:g}"
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)

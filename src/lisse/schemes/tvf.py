@@ -13,7 +13,9 @@ velocity A = rho v (v~ - v)):
   F_ij = (dW/dr) / r, eta = rho nu; the volume V_i = 1 / sum_j W_ij and rho_i = m_i / V_i (summation);
   p = c0^2 (rho - rho0) (the linear equation of state, eq. 2 with gamma = 1).
 Wall particles enter the viscous term with the no-slip velocity of boundaries/no_slip.py.
-Only the leapfrog integrator moves particles with v~ (Simulation refuses the others).
+Only the leapfrog integrator moves particles with v~ (the case is refused with the others): after
+its drift with v^{n+1/2} it calls `drift`, which adds dt v_shift, v_shift = dt/2 a~^n (Adami et
+al. 2013, sec. 3.3); a~ of each evaluation is kept as the particle field acc_tv_n.
 Units: SI.
 """
 from __future__ import annotations
@@ -27,8 +29,11 @@ from ..boundaries.no_slip import apply_slip, no_slip_velocity
 from ..kernels import Kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.cell_list import offsets, row_range
+from ..errors import CaseError
+from ..kernels import get_kernel
 from ..row_ranges import ROWS, serial_rows
-from .wcsph import step_limits
+from .base import Scheme, register_scheme
+from .wcsph import WCSPH, _vec3, step_limits
 
 
 @njit(**serial_rows(True))
@@ -140,8 +145,9 @@ def tvf_rates(x, v, vw, dv, rho, p, vol, mass, kind, cells, start, nx, ny, dtag,
                         reach, ktag, fac_g, inv_h, h, r2max, nu, pb, g, acc, acc_tv, mu_max)
 
 
+@register_scheme
 @dataclass
-class TransportVelocity:
+class TransportVelocity(Scheme):
     """The TVF scheme: kernel, h [m], rho0 [kg/m^3], c0 [m/s], nu [m^2/s], p_b [Pa] (default
     rho0 c0^2), gravity (3-vector)."""
 
@@ -154,11 +160,14 @@ class TransportVelocity:
     background: float = 0.0
     gravity: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
+    name = "tvf"
+    options = ("coef_sound", "c0", "viscosity", "nu", "background_pressure")
+    wall_treatments = ("dynamic",)
     scalars = ()
     scalar_rates = {}
     reads = ("v", "rho", "mass", "kind", "mirror", "v_shift")
     writes = ("rho",)
-    transport = True
+    kept = ("acc_tv_n",)
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)
@@ -167,23 +176,44 @@ class TransportVelocity:
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
 
+    @classmethod
+    def validate(cls, case) -> None:
+        if case.integrator != "leapfrog":
+            raise CaseError(f"integrator: got {case.integrator!r}; allowed: leapfrog with scheme = \"tvf\" (it moves "
+                            "particles with the transport velocity)")
+        WCSPH.validate(case)
+
+    @classmethod
+    def from_case(cls, case, treatments) -> "TransportVelocity":
+        return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, c0=case.sound_speed, dim=case.dim,
+                   nu=case.nu if case.viscosity == "laminar" else 0.0, background=case.background_pressure,
+                   gravity=_vec3(case.gravity, case.dim))
+
+    @staticmethod
+    def sound_speed(case) -> float:
+        return case.sound_speed
+
+    preflight = WCSPH.preflight
+
     @property
     def radius(self) -> float:
         return self.kernel.radius(self.h)
-
-    @staticmethod
-    def spacing(dp: float, rho: float) -> float:
-        return dp
 
     def initial_density(self, p, rho_block: float) -> np.ndarray:
         return rho_block + np.asarray(p, dtype=float) / self.c0**2
 
     def init_fields(self, ps, pressure) -> None:
-        ps.add_field("v_shift", np.zeros((ps.n, 3)))
+        ps.add_field("v_shift", np.zeros((ps.n, 3)))  # v~ - v [m/s]
+        ps.add_field("acc_tv_n", np.zeros((ps.n, 3)))  # a~ of the last evaluation [m/s^2]
 
-    @staticmethod
-    def density_bounds(rho0: float) -> tuple[float, float]:
-        return 0.5 * rho0, 2.0 * rho0
+    def drift(self, ps, dt: float) -> None:
+        """After the leapfrog's drift with v^{n+1/2}: the drift with v~ = v^{n+1/2} + dt/2 a~^n,
+        and v~ - v for the extra stress of the next evaluation."""
+        ps.v_shift[:] = 0.5 * dt * ps.acc_tv_n
+        ps.x[:] += dt * ps.v_shift
+
+    def kept_fields(self) -> dict:
+        return {"acc_tv_n": self.acc_tv}
 
     def _buffers(self, n):
         if n != self._n:
@@ -219,7 +249,6 @@ class TransportVelocity:
         tvf_rates(ps.x, ps.v, self.vw, ps.v_shift, ps.rho, self.p, self.vol, ps.mass, ps.kind, cells, start, nx, ny,
                   dtag, reach, self._ktag, self._sigma / h ** (dim + 2), 1.0 / h, h, r2max, self.nu, self.pb,
                   self.gravity, self.acc, self.acc_tv, self.mu_max)
-        self.transport_acc = self.acc_tv
         return self.acc, self.drho
 
     def time_step_limits(self) -> tuple[float, float]:

@@ -28,15 +28,16 @@ Units: SI throughout (rho [kg/m^3], v [m/s], p [Pa], accelerations [m/s^2]).
 """
 from __future__ import annotations
 
+import math
+from collections import namedtuple
 from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit, prange
 
-from ..boundaries.ghost import ghost_wall_state
 from ..boundaries.no_slip import apply_slip, no_slip_velocity
-from ..boundaries.repulsive import RepulsiveWall, repulsion_shape
-from ..kernels import Kernel
+from ..boundaries.repulsive import repulsive_pair
+from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import CellList, offsets, row_range
 from ..physics.density import Continuity, Summation, summation_density
@@ -44,6 +45,9 @@ from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 from ..row_ranges import ROWS, serial_rows
+from ..boundaries.base import WallTreatment
+from ..errors import CaseError
+from .base import Scheme, register_scheme
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
 
@@ -94,13 +98,13 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     ((acceleration x, y, z, continuity sum, diffusion sum, |mu_ab| / h) of a, the same of b), all
     0 for a pair beyond the support. A wall particle's acceleration and diffusion terms are left
     unused (see _store). own_a: a's values (_own); P: the packed rows (particle_terms); prm: the
-    loop constants (see wcsph_rates).
+    loop constants (PairConstants).
 
     The pressure and viscous forces are equal and opposite (a_a = m_b F, a_b = -m_a F), the
     continuity terms m_b v_ab . grad_a W_ab and m_a v_ab . grad_a W_ab share v_ab . grad W, and
     the diffusion terms change sign with rho_b - rho_a + (rho0 / c0^2) g . r_ab."""
-    fac_g, inv_h, h, r2max, eta2, eta2_lap, av, beta, dhc0, hyd, gx, gy, gz, nu, k_rep, inv_hr = prm
     xa0, xa1, xa2, va0, va1, va2, rho_a, pr_a, ma, vol_a, vwa0, vwa1, vwa2 = own_a
+    r2max = prm.r2max
     r0 = xa0 - P[b, X0]
     r1 = 0.0
     r2_ = 0.0
@@ -113,7 +117,7 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
         rr += r2_ * r2_
     if rr >= r2max or rr < 1e-24 * r2max:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    fab = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
+    fab = prm.fac_g * shape_dfq(kcode, rr**0.5 * prm.inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
     vr = (va0 - P[b, V0]) * r0
     if dim >= 2:
         vr += (va1 - P[b, V1]) * r1
@@ -122,15 +126,15 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     mb = P[b, M]
     # Artificial viscosity on approaching pairs, written without a branch (a mispredicted
     # branch per pair cost more than the arithmetic).
-    mu = min(vr, 0.0) / (rr + eta2)  # mu_ab / h, <= 0
-    visc = -av * mu + beta * h * h * mu * mu
+    mu = min(vr, 0.0) / (rr + prm.eta2)  # mu_ab / h, <= 0
+    h = prm.h
+    visc = -prm.av * mu + prm.beta * h * h * mu * mu
     fluid_b = kind[b] == 0
     if not fluid_b and rep[b]:
         # a repulsive wall particle (boundaries/repulsive.py): its force and the artificial
         # viscosity with rho_b = rho_a on the fluid; no pressure, no continuity term, and the wall
         # particle has no rates
-        s = -mb * visc / rho_a * fab
-        s += k_rep * repulsion_shape(rr**0.5 * inv_hr) / rr * 2.0 * mb / (ma + mb)
+        s = repulsive_pair(rr, mb, ma, rho_a, visc, fab, prm.k_rep, prm.inv_hr)
         return (s * r0, s * r1, s * r2_ if dim >= 3 else 0.0, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     rho_b = P[b, RHO]
     dvr = vr * fab
@@ -143,13 +147,14 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     b2 = sb * r2_ if dim >= 3 else 0.0
     dda = 0.0
     ddb = 0.0
-    if fluid_b and dhc0 > 0.0:
-        gr = gx * r0 + gy * r1 + (gz * r2_ if dim >= 3 else 0.0)
-        drh = 2.0 * (rho_b - rho_a + hyd * gr) * fab
+    if fluid_b and prm.dhc0 > 0.0:
+        gr = prm.gx * r0 + prm.gy * r1 + (prm.gz * r2_ if dim >= 3 else 0.0)
+        drh = 2.0 * (rho_b - rho_a + prm.hyd * gr) * fab
         dda = -drh * P[b, VOL]
         ddb = drh * vol_a
+    nu = prm.nu
     if nu > 0.0:  # laminar viscosity (Morris et al. 1997), with vw the velocity a wall enters with
-        lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + eta2_lap)
+        lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + prm.eta2_lap)
         la = mb * lv
         lb = ma * lv
         a0 += la * (va0 - vw[b, 0])
@@ -198,12 +203,23 @@ def _add_to(work, i, terms):
     work[i, 5] = max(work[i, 5], terms[5])
 
 
-@njit(cache=True, inline="always")
-def _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr):
-    """The loop constants _pair takes, with eta^2 of the viscosity and of the Laplacian (see the
-    module docstring)."""
-    return (fac_g, inv_h, h, r2max, 0.01 * h * h, 1e-6 * h * h, alpha * c0 * h, beta, dhc0, hyd, g[0], g[1], g[2], nu,
-            k_rep, inv_hr)
+PairConstants = namedtuple("PairConstants", [
+    "fac_g",  # sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij [1/m^(d+2)]
+    "inv_h",  # 1 / h [1/m]
+    "h",  # smoothing length [m]
+    "r2max",  # the support radius squared [m^2]
+    "eta2",  # eta^2 of the artificial viscosity, 0.01 h^2 [m^2]
+    "eta2_lap",  # eta^2 of the laminar Laplacian, 1e-6 h^2 [m^2] (see the module docstring)
+    "av",  # alpha c0 h of the artificial viscosity [m^2/s]
+    "beta",  # its quadratic coefficient [-]
+    "dhc0",  # delta h c0 of the delta-SPH diffusion, 0: off [m^2/s]
+    "hyd",  # rho0 / c0^2 of its hydrostatic correction, 0: off [kg s^2/m^5]
+    "gx", "gy", "gz",  # gravity [m/s^2]
+    "nu",  # kinematic viscosity of the laminar term, 0: off [m^2/s]
+    "k_rep",  # K / beta^(d-1) of repulsive walls [m^2/s^2] (boundaries/repulsive.py)
+    "inv_hr",  # 2 / R of the repulsive force's shape [1/m]
+])
+PairConstants.__doc__ = "The constants of the WCSPH pair terms (_pair), passed into the compiled loops by name."
 
 
 # The serial work on a range of rows (_cell_rows; _listed_block and _finish_block on a block of
@@ -212,8 +228,8 @@ _BLOCK = serial_rows(_FASTMATH)
 
 
 @njit(**_BLOCK)
-def _cell_rows(lo, hi, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, gx, gy, gz, continuity_fluid, dhc0, h,
-               vw, rep, acc, drho, mu_max):
+def _cell_rows(lo, hi, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, continuity_fluid, vw, rep, acc, drho,
+               mu_max):
     """wcsph_rates for particles lo .. hi - 1, each summing its own pairs over the cell rows.
     Returns their (max mu_max, max |a|^2)."""
     kcode = len(ktag) - 1  # compile-time constants: see kernels/dispatch.py
@@ -236,41 +252,36 @@ def _cell_rows(lo, hi, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, gx
                         elif kind[j] == 0:  # wall-wall pairs do nothing
                             own_j = _own(j, P, vw)
                             sums = _add(sums, _pair(own_j, i, P, kind, vw, rep, dim, kcode, prm)[1])
-        m, a2 = _store(i, fluid_i, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        m, a2 = _store(i, fluid_i, sums, prm.gx, prm.gy, prm.gz, continuity_fluid, prm.dhc0, prm.h, acc, drho,
+                       mu_max)
         mu_b = max(mu_b, m)
         a2_b = max(a2_b, a2)
     return mu_b, a2_b
 
 
 @njit(cache=True, parallel=True)
-def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach,
-                ktag, fac_g, inv_h, h, r2max,
-                alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
-                acc, drho, mu_max):
+def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, continuity_fluid, vw, rep, acc, drho, mu_max):
     """Fill acc (N, 3), drho (N,) and mu_max (N,) for every particle (see the module docstring),
     over the neighbours the cell list gives; return (max_i mu_max_i, max_i |a_i|^2) for the
     time-step limits (step_limits, computed in the same pass).
 
     dtag, ktag: tuples whose lengths give the dimension and the kernel at compile time
-    (kernels/dispatch.py). fac_g = sigma_d / h^(d+2), so that grad_i W_ij = fac_g f'(q)/q r_ij;
-    P: the packed rows of particle_terms (x, v, rho, p / rho^2, m, m / rho). The artificial
-    viscosity uses c0 for the pair's sound speed, as DualSPHysics does. mu_max_i is the largest
-    |mu_ij| over approaching pairs (the only ones the viscous term acts on). dhc0 = delta h c0 (0 switches
-    diffusion off); hyd = rho0 / c0^2 for the hydrostatic correction (0 switches it off);
-    continuity_fluid = False leaves fluid drho to summation. nu > 0 adds the laminar viscosity,
-    with vw the velocity each neighbour enters it with (v for fluid; the no-slip velocity of
-    boundaries/no_slip.py for walls). rep: 1 for repulsive wall particles, which act on fluid
-    by k_rep = K / beta^(d-1) [m^2/s^2] with Phi(|r| inv_hr) (boundaries/repulsive.py) instead of
-    pressure.
+    (kernels/dispatch.py); prm: the PairConstants; P: the packed rows of particle_terms (x, v,
+    rho, p / rho^2, m, m / rho). The artificial viscosity uses c0 for the pair's sound speed, as
+    DualSPHysics does. mu_max_i is the largest |mu_ij| over approaching pairs (the only ones the
+    viscous term acts on). continuity_fluid = False leaves fluid drho to summation. With
+    prm.nu > 0 the laminar viscosity takes vw, the velocity each neighbour enters it with (v for
+    fluid; the no-slip velocity of boundaries/no_slip.py for walls). rep: 1 for repulsive wall
+    particles, which act on fluid by prm.k_rep with Phi(|r| prm.inv_hr) (boundaries/repulsive.py)
+    instead of pressure.
     """
-    prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     n = P.shape[0]
     mu_all = 0.0
     a2_all = 0.0
     for chunk in prange((n + ROWS - 1) // ROWS):  # (chunk is unsigned in the parallel loop)
         lo = np.int64(chunk) * ROWS
-        m, a2 = _cell_rows(lo, min(lo + ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, g[0], g[1],
-                           g[2], continuity_fluid, dhc0, h, vw, rep, acc, drho, mu_max)
+        m, a2 = _cell_rows(lo, min(lo + ROWS, n), P, kind, cells, start, nx, ny, dtag, reach, ktag, prm,
+                           continuity_fluid, vw, rep, acc, drho, mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
     return mu_all, a2_all
@@ -308,8 +319,7 @@ def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, n_s
 
 
 @njit(**_BLOCK)
-def _finish_block(b, bounds, spill_len, spill, work, kind, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho,
-                  mu_max):
+def _finish_block(b, bounds, spill_len, spill, work, kind, prm, continuity_fluid, acc, drho, mu_max):
     """Take into block b's sums the spills of earlier blocks that reach into it, nearest first,
     and store its particles' rates (_store). Returns the block's (max mu_max, max |a|^2)."""
     lo, hi = bounds[b], bounds[b + 1]
@@ -325,17 +335,16 @@ def _finish_block(b, bounds, spill_len, spill, work, kind, gx, gy, gz, continuit
     a2_b = 0.0
     for i in range(lo, hi):
         sums = (work[i, 0], work[i, 1], work[i, 2], work[i, 3], work[i, 4], work[i, 5])
-        m, a2 = _store(i, kind[i] == 0, sums, gx, gy, gz, continuity_fluid, dhc0, h, acc, drho, mu_max)
+        m, a2 = _store(i, kind[i] == 0, sums, prm.gx, prm.gy, prm.gz, continuity_fluid, prm.dhc0, prm.h, acc, drho,
+                       mu_max)
         mu_b = max(mu_b, m)
         a2_b = max(a2_b, a2)
     return mu_b, a2_b
 
 
 @njit(cache=True, parallel=True)
-def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag,
-                       ktag, fac_g, inv_h, h, r2max,
-                       alpha, beta, c0, dhc0, hyd, g, continuity_fluid, nu, vw, rep, k_rep, inv_hr,
-                       acc, drho, mu_max):
+def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag, ktag, prm, continuity_fluid,
+                       vw, rep, acc, drho, mu_max):
     """wcsph_rates over the pairs of a Verlet list that holds each pair once
     (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i] + counts[i]], every j > i): each
     pair's terms are computed once and added to both particles' sums.
@@ -347,7 +356,6 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spi
     then each block takes in the spills that reach into it, the nearest block's first. Every
     particle's sums thus come in a fixed order: the same rates for any number of threads, and the
     same as over cell rows up to rounding."""
-    prm = _constants(fac_g, inv_h, h, r2max, alpha, beta, c0, dhc0, hyd, g, nu, k_rep, inv_hr)
     nb = bounds.shape[0] - 1
     for b in prange(nb):
         _listed_block(bounds[b], bounds[b + 1], P, kind, vw, rep, offs, counts, nbrs, work, spill[b], spill_len[b],
@@ -355,8 +363,8 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spi
     mu_all = 0.0
     a2_all = 0.0
     for b in prange(nb):  # (b is unsigned in the parallel loop: np.int64(b), one signature)
-        m, a2 = _finish_block(np.int64(b), bounds, spill_len, spill, work, kind, g[0], g[1], g[2], continuity_fluid,
-                              dhc0, h, acc, drho, mu_max)
+        m, a2 = _finish_block(np.int64(b), bounds, spill_len, spill, work, kind, prm, continuity_fluid, acc, drho,
+                              mu_max)
         mu_all = max(mu_all, m)
         a2_all = max(a2_all, a2)
     return mu_all, a2_all
@@ -373,12 +381,54 @@ def step_limits(acc, mu_max):
     return m, a2
 
 
+@njit(**_BLOCK)
+def _wall_force_rows(lo, hi, sel, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, vw, rep, out):
+    """wall_forces_loop for the selected rows lo .. hi - 1 (row_ranges.py)."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for k in range(lo, hi):
+        i = sel[k]
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    if kind[j] != 0:
+                        continue
+                    ta = _pair(_own(j, P, vw), i, P, kind, vw, rep, dim, kcode, prm)[0]
+                    mj = P[j, M]
+                    f0 -= mj * ta[0]
+                    f1 -= mj * ta[1]
+                    f2 -= mj * ta[2]
+        out[k, 0] = f0
+        out[k, 1] = f1
+        out[k, 2] = f2
+
+
+@njit(cache=True, parallel=True)
+def wall_forces_loop(sel, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, vw, rep, out):
+    """The force (n, 3) [N] of the fluid on each selected wall particle i: minus the sum over
+    fluid j of m_j times the acceleration the pair terms (_pair) give j from i, so the forces
+    over all wall particles balance exactly what the walls do to the fluid."""
+    n_rows = sel.shape[0]
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _wall_force_rows(lo, min(lo + ROWS, n_rows), sel, P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, vw,
+                         rep, out)
+
+
+@register_scheme
 @dataclass
-class WCSPH:
+class WCSPH(Scheme):
     """The weakly-compressible scheme: its models and the compiled rates loop.
 
     kernel, h [m], eos (Tait), viscosity, diffusion (DeltaSPH or None), density (Continuity or
-    Summation), gravity (3-vector, m/s^2).
+    Summation), gravity (3-vector, m/s^2), laminar (LaminarViscosity or None), treatments: the
+    wall treatments in use (boundaries/), which add their passes and pair flags.
     """
 
     kernel: Kernel
@@ -390,9 +440,12 @@ class WCSPH:
     diffusion: DeltaSPH | None = field(default_factory=DeltaSPH)
     density: Continuity | Summation = field(default_factory=Continuity)
     laminar: LaminarViscosity | None = None
-    ghost_walls: bool = False  # some walls take their pressure from the fluid (boundaries/ghost.py)
-    repulsive: RepulsiveWall | None = None  # some walls push by a force (boundaries/repulsive.py)
+    treatments: tuple = ()
 
+    name = "wcsph"
+    options = ("coef_sound", "c0", "density", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure")
+    wall_treatments = ("dynamic", "ghost", "repulsive", "mirror")
+    uses_pair_list = True
     scalars = ()  # integrated fields besides x, v, rho
     scalar_rates = {}
     reads = ("v", "rho", "mass", "kind", "mirror")  # the fields `rates` reads besides x
@@ -402,11 +455,34 @@ class WCSPH:
         self._ktag = self.kernel.tag(self.dim)
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
+        self.no_rep = np.zeros(0, dtype=np.int8)  # no particle repels (no repulsive walls)
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
-        if self.ghost_walls:
-            self.reads = self.reads + ("ghost", "wall_acc")
-        if self.repulsive is not None:
-            self.reads = self.reads + ("rep",)
+        for t in self.treatments:
+            self.reads = self.reads + tuple(r for r in t.reads if r not in self.reads)
+        flags = [t for t in self.treatments if type(t).pair_flags is not WallTreatment.pair_flags]
+        self._pair_walls = flags[0] if flags else None  # the treatment whose particles the pair loop flags
+        self._passes = [t for t in self.treatments if type(t).pressure_pass is not WallTreatment.pressure_pass]
+        self._after = [t for t in self.treatments if type(t).after_rates is not WallTreatment.after_rates]
+
+    # -- the case ---------------------------------------------------------------------------
+    @classmethod
+    def from_case(cls, case, treatments) -> "WCSPH":
+        eos = Tait(case.rho0, case.sound_speed, background=case.background_pressure)
+        return cls(kernel=get_kernel(case.kernel), h=case.h, eos=eos, dim=case.dim, gravity=_vec3(case.gravity, case.dim),
+                   viscosity=ArtificialViscosity(case.alpha, case.beta),
+                   diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
+                   density=Summation() if case.density == "summation" else Continuity(),
+                   laminar=LaminarViscosity(case.nu) if case.viscosity == "laminar" else None,
+                   treatments=tuple(treatments))
+
+    @classmethod
+    def validate(cls, case) -> None:
+        if case.c0 is None and case.g_norm == 0:
+            raise CaseError("c0: got None; allowed: a speed of sound when there is no gravity")
+
+    @staticmethod
+    def sound_speed(case) -> float:
+        return case.sound_speed
 
     # -- what System asks when it makes particles -------------------------------------------
     @staticmethod
@@ -417,9 +493,6 @@ class WCSPH:
     def initial_density(self, p, rho_block: float) -> np.ndarray:
         """The density of a liquid block of reference density rho_block at gauge pressure p [Pa]."""
         return self.eos.density(p) * (rho_block / self.eos.rho0)
-
-    def init_fields(self, ps, pressure) -> None:
-        pass
 
     @staticmethod
     def density_bounds(rho0: float) -> tuple[float, float]:
@@ -441,13 +514,28 @@ class WCSPH:
             self.vw = np.zeros((n, 3))
             self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
-            self.no_rep = np.zeros(n, dtype=np.int8)
             self._n = n
 
     def update_pressure(self, ps) -> None:
         """Pressure and sound speed of every particle from its density (for probes and output)."""
         self._buffers(ps.n)
         self.eos.state(ps.rho, self.p, self.c)
+
+    def constants(self, view, laminar: bool = True) -> PairConstants:
+        """The PairConstants of this scheme for the particle set `view` (laminar=False: without
+        the laminar term, as the wall forces are defined)."""
+        h = self.h
+        d = self.diffusion
+        c0 = self.eos.c0
+        nu = self.laminar.nu if (self.laminar is not None and laminar) else 0.0
+        _, k_rep, inv_hr = self.repulsion(view)
+        g = self.gravity
+        return PairConstants(
+            fac_g=self._sigma / h ** (self.dim + 2), inv_h=1.0 / h, h=h, r2max=self.radius**2, eta2=0.01 * h * h,
+            eta2_lap=1e-6 * h * h, av=self.viscosity.alpha * c0 * h, beta=self.viscosity.beta,
+            dhc0=d.delta * h * c0 if d is not None else 0.0,
+            hyd=self.eos.rho0 / c0**2 if (d is not None and d.hydrostatic_correction) else 0.0,
+            gx=float(g[0]), gy=float(g[1]), gz=float(g[2]), nu=nu, k_rep=k_rep, inv_hr=inv_hr)
 
     def rates(self, ps, cl: CellList, sync=None):
         """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max.
@@ -463,46 +551,43 @@ class WCSPH:
             if sync is not None:
                 sync(ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
-        if self.ghost_walls:
-            e = self.eos
-            ghost_wall_state(ps.x, ps.rho, self.p, ps.kind, ps.ghost, ps.wall_acc, cells, start, nx, ny, (0,) * dim,
-                             reach, self._ktag, inv_h, r2max, self.gravity, e.rho0, e.b, e.gamma, e.background)
-            if sync is not None:
-                sync(self.p, ps.rho)
+        for t in self._passes:  # e.g. the ghost walls' pressure from the fluid
+            t.pressure_pass(self, ps, cl, sync)
         particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
-        nu = self.laminar.nu if self.laminar is not None else 0.0
+        prm = self.constants(ps)
         vw = ps.v
-        if nu > 0.0:
+        if prm.nu > 0.0:
             vw = self.vw
             off = ps.mirror
             ref_cells = cl.cells_of(ps.x + off)
             no_slip_velocity(ps.x, ps.v, ps.kind, off, ref_cells, cells, start, nx, ny, (0,) * dim, reach, self._ktag,
                              inv_h, r2max, vw)
             apply_slip(ps, vw)
-        d = self.diffusion
-        dhc0 = d.delta * h * self.eos.c0 if d is not None else 0.0
-        hyd = self.eos.rho0 / self.eos.c0**2 if (d is not None and d.hydrostatic_correction) else 0.0
-        terms = (self._ktag, self._sigma / h ** (dim + 2), inv_h, h, r2max,
-                 self.viscosity.alpha, self.viscosity.beta, self.eos.c0, dhc0, hyd, self.gravity,
-                 not isinstance(self.density, Summation), nu, vw, *self.repulsion(ps), self.acc, self.drho, self.mu_max)
+        rep = self.repulsion(ps)[0]
+        continuity = not isinstance(self.density, Summation)
+        dtag = (0,) * dim
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
             vl = cl.pairs
             nb, d = vl.bounds.shape[0] - 1, int(vl.spill.max(initial=1))
             if self.spill.shape[0] != nb or self.spill.shape[1] < d:
                 self.spill = np.zeros((nb, int(1.2 * d) + 1, 6))  # room to grow between builds
             self._largest = wcsph_rates_listed(self.packed, ps.kind, vl.offs, vl.counts, vl.nbrs, vl.bounds, vl.spill,
-                                               self.work, self.spill, (0,) * dim, *terms)
+                                               self.work, self.spill, dtag, self._ktag, prm, continuity, vw, rep,
+                                               self.acc, self.drho, self.mu_max)
         else:
-            self._largest = wcsph_rates(self.packed, ps.kind, cells, start, nx, ny, (0,) * dim, reach, *terms)
-        if self.ghost_walls:  # a ghost wall's density is set from the fluid, not integrated
-            self.drho[ps.ghost.astype(np.bool_)] = 0.0
+            self._largest = wcsph_rates(self.packed, ps.kind, cells, start, nx, ny, dtag, reach, self._ktag, prm,
+                                        continuity, vw, rep, self.acc, self.drho, self.mu_max)
+        for t in self._after:  # e.g. ghost walls: their density is not integrated
+            t.after_rates(self, ps)
         return self.acc, self.drho
 
     def repulsion(self, ps):
         """(rep, k_rep, inv_hr) for the rates loop: which particles repel, and how strongly."""
-        if self.repulsive is None:
+        if self._pair_walls is None:
+            if self.no_rep.shape[0] != ps.n:
+                self.no_rep = np.zeros(ps.n, dtype=np.int8)
             return self.no_rep, 0.0, 1.0
-        return ps.rep, self.repulsive.factor(self.dim), 2.0 / self.radius
+        return self._pair_walls.pair_flags(ps, self)
 
     def time_step_limits(self) -> tuple[float, float]:
         """(dt_cv, dt_f) of Monaghan & Kos (1999) from the last rates:
@@ -512,3 +597,43 @@ class WCSPH:
         dt_cv = h / (self.eos.c0 + mu)
         dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
         return dt_cv, dt_f
+
+    # -- probes and checks ------------------------------------------------------------------
+    def wall_forces(self, view, cl, selection, p, out) -> None:
+        """The force (n, 3) [N] of the fluid on the wall particles `selection` of the sorted set
+        `view` with pressures p [Pa]: the counterpart of the pressure, artificial-viscosity and
+        repulsive pair terms (the laminar term left out), summed by wall_forces_loop."""
+        cells, start, nx, ny, dim, reach = cl.args
+        P = packed_rows(view.n)
+        particle_terms(view.x, view.v, p, view.rho, view.mass, P)
+        rep = view.fields["rep"] if "rep" in view.fields else np.zeros(view.n, dtype=np.int8)
+        wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
+                         self._ktag, self.constants(view, laminar=False), view.v, rep, out)
+
+    def preflight(self, system, report) -> float:
+        """The Mach number of the expected flow (refused above MAX_MACH); returns the time step at
+        rest, cfl min(h / c0, sqrt(h / |g|))."""
+        from ..check import MAX_MACH
+
+        case = system.case
+        ps = system.particles
+        c0, h = case.sound_speed, case.h
+        v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
+        v_col = math.sqrt(2 * case.g_norm * case.depth)
+        v_exp = max(v_col, v_init, system.wall_speed)
+        mach = v_exp / c0
+        report.numbers.update(c0=c0, v_expected=v_exp, mach=mach)
+        report.lines.append(f"speed of sound c0 = {c0:.4g} m/s; expected largest speed {v_exp:.3g} m/s "
+                            f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}): "
+                            f"Mach {mach:.3f}")
+        if mach > MAX_MACH:
+            report.problems.append(f"c0 = {c0:.4g} m/s is too slow for speeds of {v_exp:.3g} m/s (Mach {mach:.3f} > "
+                                   f"{MAX_MACH}); raise coef_sound (now {case.coef_sound:g}) or set c0 >= "
+                                   f"{v_exp / MAX_MACH:.4g}")
+        return case.cfl * min(h / c0, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
+
+
+def _vec3(v, dim):
+    out = np.zeros(3)
+    out[:dim] = v
+    return out

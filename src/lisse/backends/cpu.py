@@ -1,0 +1,98 @@
+"""The CPU backend: the per-step work on the particles that is not a scheme's physics, run with
+Numba on the host's cores.
+
+Everything that runs at each step on every particle outside the schemes' neighbour loops goes
+through one object, the System's `backend`: the integrators' updates (`each`), the count of
+particles outside the domain, the health check and the saved good state. A later backend (GPU,
+domain decomposition) replaces this object without touching the schemes' physics.
+
+Each element-wise pass is a serial function of a range of rows and a thin parallel loop over
+ranges of ROWS (row_ranges.py). `each(parallel, rows, *args)` runs the parallel loop, or, for
+a set of fewer than `serial_below` particles, the rows function over all rows at once on the
+calling thread: a parallel loop's launch costs far more than the work of a small set (about 25 us
+on one thread against 0.5-0.7 ms on two on the 2-core development host, for the leapfrog's kick
+of 2,116 particles, while the other core was busy), and the same arithmetic gives the same
+results either way. The schemes' neighbour loops stay parallel at every size.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..health import bad_flags, bad_flags_rows, report
+from ..row_ranges import ROWS, serial_rows
+
+SERIAL_BELOW = 20000  # particles: below this, the element-wise passes run on one thread
+
+
+@njit(**serial_rows())
+def outside_rows(lo, hi, x, kind, box_lo, box_hi, dim):
+    """Number of fluid particles among rows lo .. hi - 1 outside the box [box_lo, box_hi]."""
+    n = 0
+    for i in range(lo, hi):
+        out = 0
+        for d in range(dim):
+            out |= (x[i, d] < box_lo[d]) | (x[i, d] > box_hi[d])
+        n += out & (kind[i] == 0)
+    return n
+
+
+@njit(cache=True, parallel=True)
+def outside(x, kind, box_lo, box_hi, dim):
+    n_rows = x.shape[0]
+    n = 0
+    for chunk in prange((n_rows + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        n += outside_rows(lo, min(lo + ROWS, n_rows), x, kind, box_lo, box_hi, dim)
+    return n
+
+
+class CpuBackend:
+    """The per-step passes of one System on the CPU (see the module docstring)."""
+
+    name = "cpu"
+
+    def __init__(self, system, serial_below: int = SERIAL_BELOW):
+        self.system = system
+        self.serial_below = serial_below
+        self._flags = np.zeros(0, dtype=np.int8)
+        self._good = None
+
+    def each(self, parallel, rows, *args):
+        """Run an element-wise pass over every particle: `rows(0, n, *args)` for a small set, else
+        the parallel loop `parallel(*args)` (both return the pass's result)."""
+        n = self.system.particles.n
+        if n < self.serial_below:
+            return rows(0, n, *args)
+        return parallel(*args)
+
+    def resized(self) -> None:
+        """After particles were taken out: nothing is kept per particle between calls but buffers."""
+
+    def count_outside(self, ps, lo, hi) -> int:
+        """Number of fluid particles outside the box [lo, hi] (the domain)."""
+        return int(self.each(outside, outside_rows, ps.x, ps.kind, np.asarray(lo, float), np.asarray(hi, float),
+                             self.system.dim))
+
+    def health(self, ps, bounds) -> dict | None:
+        """None if every particle is sound (finite position, velocity and density; fluid density
+        within bounds [kg/m^3]), else a report: the cause and the first offending particles."""
+        if self._flags.shape[0] != ps.n:
+            self._flags = np.empty(ps.n, dtype=np.int8)
+        flags = self._flags
+        lo, hi = bounds
+        if self.each(bad_flags, bad_flags_rows, ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
+            return None
+        return report(ps, flags)
+
+    def save_good(self, fields: dict) -> dict:
+        """A copy of every particle field, into buffers kept from the last copy where the fields
+        have the same shapes (no allocation per copy); returns it."""
+        good = self._good
+        if good is None or good.keys() != fields.keys() or any(good[k].shape != a.shape for k, a in fields.items()):
+            good = {k: a.copy() for k, a in fields.items()}
+        else:
+            for k, a in fields.items():
+                np.copyto(good[k], a)
+        self._good = good
+        return good

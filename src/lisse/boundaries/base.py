@@ -1,0 +1,97 @@
+"""What a wall treatment is to the rest of lisse: the protocol each treatment follows, and the
+registry `BOUNDARIES`.
+
+Each wall body of a case has a treatment (its `boundary`, else the case's). The System makes
+one object per treatment in use, given the case and the walls that use it, and calls it at
+fixed points of a run; no other module tests a treatment's name. The protocol, in the order a
+run meets it:
+
+- `name` (class attribute): the name case files give (`boundary = "..."`).
+- `validate(case, k, wall)` (class method): the treatment's rules on wall k of the case (its
+  shape, the scheme, the density model), raising CaseError with the field, the value and what
+  is allowed.
+- `wall_points(body, dp, layers)`: the positions of the wall particles of a body (none for a
+  treatment that uses images of the fluid instead).
+- `flag`: the name of an int8 particle field set to 1 on this treatment's wall particles (None:
+  no flag); `add_fields(ps)`: any further fields of its own.
+- `reads`: the particle fields the rates loops read for it.
+- `makes_images`: the loops see images of the fluid rather than only the particles (the image
+  set of `images_for(system, grid)`, as boundaries/image_set.py describes); no Verlet list.
+- `pressure_pass(scheme, view, cl, sync)`: a pass before the pressure terms (the ghost state).
+- `pair_flags(view, scheme)`: what it adds to the pair terms of the WCSPH loop: (flags, k, inv_hr)
+  of the repulsive force, or None.
+- `after_rates(scheme, view)`: a change to the rates once summed.
+- `wall_density_floor()`: the least density [kg/m^3] a wall particle may have after an update
+  (dynamic walls: rho0; -inf: none); the integrators apply it in their own update pass.
+- `constrain(system, t)`: after each drift and kick (reflections); returns the number of fluid
+  particles it put back (mirror walls), else 0.
+- `describe(system)`: a few words for `lisse check`.
+"""
+from __future__ import annotations
+
+import math
+
+
+class WallTreatment:
+    """The defaults of the protocol above; a treatment overrides what it does differently."""
+
+    name = ""
+    flag: str | None = None
+    reads: tuple = ()
+    makes_images = False
+
+    def __init__(self, case, walls):
+        self.case = case
+        self.walls = tuple(walls)  # (index among the case's walls, Wall) of the walls using it
+
+    @classmethod
+    def validate(cls, case, k: int, wall) -> None:
+        pass
+
+    def wall_points(self, body, dp: float, layers: int):
+        from ..geometry import Tank
+
+        return body.fill(dp, body.layers or layers) if isinstance(body, Tank) else body.fill(dp)
+
+    def add_fields(self, ps) -> None:
+        pass
+
+    def images_for(self, system, grid):
+        return None
+
+    def pressure_pass(self, scheme, view, cl, sync) -> None:
+        pass
+
+    def pair_flags(self, view, scheme):
+        return None
+
+    def after_rates(self, scheme, view) -> None:
+        pass
+
+    def wall_density_floor(self) -> float:
+        return -math.inf
+
+    def constrain(self, system, t: float) -> int:
+        return 0
+
+    def describe(self, system) -> str:
+        return self.name
+
+
+BOUNDARIES: dict[str, type] = {}
+
+
+def register_boundary(cls: type) -> type:
+    """Add a wall treatment class to BOUNDARIES under its `name` (usable as a class decorator)."""
+    if not getattr(cls, "name", ""):
+        raise ValueError(f"{cls.__name__} has no name to register it by")
+    BOUNDARIES[cls.name] = cls
+    return cls
+
+
+def get_boundary(name: str) -> type:
+    """The treatment class called `name`; a ValueError naming the allowed names otherwise."""
+    try:
+        return BOUNDARIES[name]
+    except KeyError:
+        raise ValueError(f"boundary: unknown wall treatment {name!r}; allowed: {', '.join(BOUNDARIES)}") from None
