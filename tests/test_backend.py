@@ -3,12 +3,14 @@ in the parallel loop, and its health check and good-state copy behave as the run
 import numpy as np
 
 import lisse
+from lisse import row_ranges
 from lisse.simulation import Simulation
 
 
-def _advance(serial_below, steps=40):
+def _advance(serial_below, monkeypatch, steps=40):
+    monkeypatch.setattr(row_ranges, "SERIAL_BELOW", serial_below)  # the schemes' element-wise passes too
     sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0))
-    sim.system.backend.serial_below = serial_below
+    assert sim.system.backend.serial_below is None  # the backend follows row_ranges.SERIAL_BELOW
     s = sim.system
     t = 0.0
     for _ in range(steps):
@@ -18,9 +20,9 @@ def _advance(serial_below, steps=40):
     return s.particles.x[o], s.particles.rho[o]
 
 
-def test_serial_and_parallel_passes_give_the_same_state():
-    x1, r1 = _advance(serial_below=10**9)  # every pass on the calling thread
-    x2, r2 = _advance(serial_below=0)  # every pass in the parallel loop
+def test_serial_and_parallel_passes_give_the_same_state(monkeypatch):
+    x1, r1 = _advance(10**9, monkeypatch)  # every element-wise pass on the calling thread
+    x2, r2 = _advance(0, monkeypatch)  # every pass in its parallel loop
     assert np.array_equal(x1, x2) and np.array_equal(r1, r2)
 
 

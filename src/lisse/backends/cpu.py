@@ -8,7 +8,7 @@ domain decomposition) replaces this object without touching the schemes' physics
 
 Each element-wise pass is a serial function of a range of rows and a thin parallel loop over
 ranges of ROWS (row_ranges.py). `each(parallel, rows, *args)` runs the parallel loop, or, for
-a set of fewer than `serial_below` particles, the rows function over all rows at once on the
+a set of fewer than `serial_below` particles (row_ranges.SERIAL_BELOW, 20,000), the rows function over all rows at once on the
 calling thread: a parallel loop's launch costs far more than the work of a small set (about 25 us
 on one thread against 0.5-0.7 ms on two on the 2-core development host, for the leapfrog's kick
 of 2,116 particles, while the other core was busy), and the same arithmetic gives the same
@@ -20,9 +20,8 @@ import numpy as np
 from numba import njit, prange
 
 from ..health import bad_flags, bad_flags_rows, report
+from .. import row_ranges
 from ..row_ranges import ROWS, serial_rows
-
-SERIAL_BELOW = 20000  # particles: below this, the element-wise passes run on one thread
 
 
 @njit(**serial_rows())
@@ -52,7 +51,7 @@ class CpuBackend:
 
     name = "cpu"
 
-    def __init__(self, system, serial_below: int = SERIAL_BELOW):
+    def __init__(self, system, serial_below: int | None = None):
         self.system = system
         self.serial_below = serial_below
         self._flags = np.zeros(0, dtype=np.int8)
@@ -61,10 +60,7 @@ class CpuBackend:
     def each(self, parallel, rows, *args):
         """Run an element-wise pass over every particle: `rows(0, n, *args)` for a small set, else
         the parallel loop `parallel(*args)` (both return the pass's result)."""
-        n = self.system.particles.n
-        if n < self.serial_below:
-            return rows(0, n, *args)
-        return parallel(*args)
+        return row_ranges.each(parallel, rows, self.system.particles.n, *args, serial_below=self.serial_below)
 
     def resized(self) -> None:
         """After particles were taken out: nothing is kept per particle between calls but buffers."""

@@ -53,7 +53,7 @@ class WallPressure(Probe):
         n /= np.linalg.norm(n)
         x0 = np.zeros(3)
         x0[:dim] = self.at[:dim]
-        width = self.width or 4.0 * system.scheme.h
+        width = self.width or 4.0 * system.case.h
         view = system.wall_view()  # the particles, and the fluid's images where walls are mirrors
         ps = view[0]
         rel = ps.x - x0

@@ -44,7 +44,7 @@ from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
-from ..row_ranges import ROWS, serial_rows
+from ..row_ranges import ROWS, each, serial_rows
 from ..boundaries.base import WallTreatment
 from ..errors import CaseError
 from .base import Scheme, register_scheme
@@ -65,14 +65,12 @@ def packed_rows(n: int) -> np.ndarray:
     return buf[k: k + n * PACKED].reshape(n, PACKED)
 
 
-@njit(cache=True, parallel=True)
-def particle_terms(x, v, p, rho, mass, P):
-    """Pack what the pair loops read of each particle into its row of P: position [m], velocity
-    [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d] (columns
-    X0 .. V2). One row per neighbour instead of seven arrays: fewer cache lines a pair reads
-    (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the time on 2 threads, 0.99-1.10 x on
-    1; in-process A/B, median of per-round ratios)."""
-    for i in prange(p.shape[0]):
+@njit(**serial_rows())
+def particle_terms_rows(lo, hi, x, v, p, rho, mass, P):
+    """Pack what the pair loops read of particles lo .. hi - 1 into their rows of P: position [m],
+    velocity [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d]
+    (columns X0 .. V2)."""
+    for i in range(lo, hi):
         P[i, X0] = x[i, 0]
         P[i, X1] = x[i, 1]
         P[i, X2] = x[i, 2]
@@ -83,6 +81,19 @@ def particle_terms(x, v, p, rho, mass, P):
         P[i, PR] = p[i] / (rho[i] * rho[i])
         P[i, M] = mass[i]
         P[i, VOL] = mass[i] / rho[i]
+    return 0
+
+
+@njit(cache=True, parallel=True)
+def particle_terms(x, v, p, rho, mass, P):
+    """particle_terms_rows for every particle. One row per neighbour instead of seven arrays:
+    fewer cache lines a pair reads (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the
+    time on 2 threads, 0.99-1.10 x on 1; in-process A/B, median of per-round ratios)."""
+    n = p.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        particle_terms_rows(lo, min(lo + ROWS, n), x, v, p, rho, mass, P)
+    return 0
 
 
 @njit(cache=True, inline="always")
@@ -553,7 +564,7 @@ class WCSPH(Scheme):
         self.eos.state(ps.rho, self.p, self.c)
         for t in self._passes:  # e.g. the ghost walls' pressure from the fluid
             t.pressure_pass(self, ps, cl, sync)
-        particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
+        each(particle_terms, particle_terms_rows, ps.n, ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
         prm = self.constants(ps)
         vw = ps.v
         if prm.nu > 0.0:
