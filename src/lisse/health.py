@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from .row_ranges import ROWS, serial_rows
+from .row_ranges import ROWS, each, serial_rows
 
 
 @njit(**serial_rows())
@@ -60,12 +60,13 @@ def report(ps, flags) -> dict:
     }
 
 
-def check(ps, rho0: float, bounds: tuple[float, float] | None = None) -> dict | None:
+def check(ps, rho0: float, bounds: tuple[float, float] | None = None, flags: np.ndarray | None = None) -> dict | None:
     """None if every particle is sound, else a report: cause and the first offending particles.
-    bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid).
-    A run makes this check through its backend (backends/cpu.py), with the same flags."""
+    bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid);
+    flags: an int8 buffer of ps.n rows to flag into (a run's backend keeps one)."""
     lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
-    flags = np.empty(ps.n, dtype=np.int8)
-    if bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
+    if flags is None:
+        flags = np.empty(ps.n, dtype=np.int8)
+    if each(bad_flags, bad_flags_rows, ps.n, ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
         return None
     return report(ps, flags)

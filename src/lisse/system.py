@@ -297,10 +297,7 @@ class System:
         if images is None:
             self.sort()
             return ps, self.cell_list, None
-        if images is self.periodic:
-            images.wrap(ps.x)
-            self.sort()
-            return images.extend(ps, names), images.cell_list, images
+        images.before_sort(ps)
         self.sort()
         return images.extend(ps, names, self), images.cell_list, images
 
@@ -409,7 +406,7 @@ class System:
         images carry the walls' load)."""
         if self.wall_images is None:
             return self.particles, self.cell_list, self.scheme.p
-        view, cl, _ = self._neighbour_set(("v", "rho", "mass", "kind"))
+        view, cl, _ = self._neighbour_set(self.scheme.reads)  # every field the pair terms read (wall flags too)
         p = np.empty(view.n)
         self.scheme.eos.state(view.rho, p, np.empty(view.n))
         return view, cl, p
@@ -432,7 +429,6 @@ class System:
             self.escaped_ids.extend(int(i) for i in ps.id[out])
             self.n_escaped += int(out.sum())
             ps.keep(~out)
-            self.backend.resized()
 
     def note_wall_crossings(self) -> None:
         ps = self.particles

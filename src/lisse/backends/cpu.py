@@ -7,20 +7,20 @@ particles outside the domain, the health check and the saved good state. A later
 domain decomposition) replaces this object without touching the schemes' physics.
 
 Each element-wise pass is a serial function of a range of rows and a thin parallel loop over
-ranges of ROWS (row_ranges.py). `each(parallel, rows, *args)` runs the parallel loop, or, for
-a set of fewer than `serial_below` particles (row_ranges.SERIAL_BELOW, 20,000), the rows function over all rows at once on the
-calling thread: a parallel loop's launch costs far more than the work of a small set (about 25 us
-on one thread against 0.5-0.7 ms on two on the 2-core development host, for the leapfrog's kick
-of 2,116 particles, while the other core was busy), and the same arithmetic gives the same
-results either way. The schemes' neighbour loops stay parallel at every size.
+ranges of ROWS (row_ranges.py). `each(parallel, rows, *args)` runs the parallel loop, or, for a
+set of fewer than row_ranges.SERIAL_BELOW particles (1,000), the rows function over all rows at
+once on the calling thread (row_ranges.each; the schemes' element-wise passes, such as the
+equation of state, use the same rule). On a quiet 2-core host the two break even at about 1,000
+particles (the leapfrog's kick: 11.0 us parallel, 10.7 us serial; at 8,000, 44 us against 77 us);
+the same arithmetic gives the same results either way. The schemes' neighbour loops stay
+parallel at every size.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
-from ..health import bad_flags, bad_flags_rows, report
-from .. import row_ranges
+from .. import health, row_ranges
 from ..row_ranges import ROWS, serial_rows
 
 
@@ -49,8 +49,6 @@ def outside(x, kind, box_lo, box_hi, dim):
 class CpuBackend:
     """The per-step passes of one System on the CPU (see the module docstring)."""
 
-    name = "cpu"
-
     def __init__(self, system, serial_below: int | None = None):
         self.system = system
         self.serial_below = serial_below
@@ -62,24 +60,17 @@ class CpuBackend:
         the parallel loop `parallel(*args)` (both return the pass's result)."""
         return row_ranges.each(parallel, rows, self.system.particles.n, *args, serial_below=self.serial_below)
 
-    def resized(self) -> None:
-        """After particles were taken out: nothing is kept per particle between calls but buffers."""
-
     def count_outside(self, ps, lo, hi) -> int:
         """Number of fluid particles outside the box [lo, hi] (the domain)."""
         return int(self.each(outside, outside_rows, ps.x, ps.kind, np.asarray(lo, float), np.asarray(hi, float),
                              self.system.dim))
 
     def health(self, ps, bounds) -> dict | None:
-        """None if every particle is sound (finite position, velocity and density; fluid density
-        within bounds [kg/m^3]), else a report: the cause and the first offending particles."""
+        """health.check with the flags in a buffer kept between steps: None if every particle is
+        sound, else the report."""
         if self._flags.shape[0] != ps.n:
             self._flags = np.empty(ps.n, dtype=np.int8)
-        flags = self._flags
-        lo, hi = bounds
-        if self.each(bad_flags, bad_flags_rows, ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
-            return None
-        return report(ps, flags)
+        return health.check(ps, 0.0, bounds, self._flags)
 
     def save_good(self, fields: dict) -> dict:
         """A copy of every particle field, into buffers kept from the last copy where the fields

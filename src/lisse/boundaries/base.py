@@ -31,6 +31,8 @@ from __future__ import annotations
 
 import math
 
+from ..registry import registrar
+
 
 class WallTreatment:
     """The defaults of the protocol above; a treatment overrides what it does differently."""
@@ -79,19 +81,4 @@ class WallTreatment:
 
 
 BOUNDARIES: dict[str, type] = {}
-
-
-def register_boundary(cls: type) -> type:
-    """Add a wall treatment class to BOUNDARIES under its `name` (usable as a class decorator)."""
-    if not getattr(cls, "name", ""):
-        raise ValueError(f"{cls.__name__} has no name to register it by")
-    BOUNDARIES[cls.name] = cls
-    return cls
-
-
-def get_boundary(name: str) -> type:
-    """The treatment class called `name`; a ValueError naming the allowed names otherwise."""
-    try:
-        return BOUNDARIES[name]
-    except KeyError:
-        raise ValueError(f"boundary: unknown wall treatment {name!r}; allowed: {', '.join(BOUNDARIES)}") from None
+register_boundary = registrar(BOUNDARIES)  # a class decorator: adds a wall treatment class under its `name`

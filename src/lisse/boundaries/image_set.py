@@ -1,7 +1,8 @@
 """Extended particle sets: the particles plus images of some of them (periodic images,
 boundaries/periodic.py; mirror images, boundaries/mirror.py), as the compiled loops see them.
 
-An image set is built before each evaluation and sorted by cell; `restrict` keeps the rows of
+An image set is built before each evaluation (`before_sort(ps)`, then `extend(ps, names,
+system)`) and sorted by cell; `restrict` keeps the rows of
 the particles themselves (in their own order), `sync` gives every image its source particle's
 value after a pass that computed it for all rows (an image's own sum is truncated).
 """
@@ -35,6 +36,10 @@ class ImageSet:
         self.real_pos = np.zeros(0, dtype=np.int64)  # rows of the extended set that are the particles
         self.real_idx = np.zeros(0, dtype=np.int64)  # and which particle each is
         self.idx = np.zeros(0, dtype=np.int64)  # the source particle of every row
+
+    def before_sort(self, ps) -> None:
+        """Called on the particles before they are sorted for an evaluation (periodic images:
+        positions wrapped into the domain)."""
 
     def _index(self, idx: np.ndarray, real: np.ndarray) -> None:
         """Record the sorted extended set: source particle and is-a-particle flag of every row."""

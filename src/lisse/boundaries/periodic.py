@@ -47,8 +47,12 @@ class PeriodicImages(ImageSet):
         for d in self.axes:
             x[:, d] = self.lo[d] + np.mod(x[:, d] - self.lo[d], self.period[d])
 
-    def extend(self, ps, names) -> FieldView:
-        """The real particles of `ps` and their images, sorted by cell: fields `names` and x."""
+    def before_sort(self, ps) -> None:
+        self.wrap(ps.x)
+
+    def extend(self, ps, names, system=None) -> FieldView:
+        """The real particles of `ps` and their images, sorted by cell: fields `names` and x
+        (`system` is not needed: the period is fixed)."""
         n = ps.n
         x = ps.x
         idx = np.arange(n)

@@ -1,9 +1,9 @@
 """Schemes, each a class registered in SCHEMES (schemes/base.py says what one provides): the
 weakly-compressible liquid (wcsph), the ideal gas (gas) and the transport-velocity formulation
 (tvf)."""
-from .base import SCHEMES, Scheme, get_scheme, register_scheme
+from .base import SCHEMES, Scheme, register_scheme
 from .wcsph import WCSPH
 from .gas import GasScheme  # noqa: I001 (the import order is the registry's)
 from .tvf import TransportVelocity
 
-__all__ = ["SCHEMES", "GasScheme", "Scheme", "TransportVelocity", "WCSPH", "get_scheme", "register_scheme"]
+__all__ = ["SCHEMES", "GasScheme", "Scheme", "TransportVelocity", "WCSPH", "register_scheme"]

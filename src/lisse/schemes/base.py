@@ -22,8 +22,8 @@ meets it:
 - `density_bounds(rho0)`: the fluid densities a sound run stays within (the health check).
 - `reads`, `writes`: the fields its evaluation reads besides x, and those it recomputes
   (summation density, h); `scalars`: fields integrated besides x, v, rho, with their rates
-  in `scalar_rates` after each evaluation; `kept`: per-particle results of an evaluation
-  that become particle fields (`kept_fields()`).
+  in `scalar_rates` after each evaluation; `kept_fields()`: per-particle results of an
+  evaluation that become particle fields.
 - `rates(view, cell_list, sync)`: for an explicit scheme, the rates (acc, drho) of a sorted
   particle set; `time_step_limits()`: (dt_cv, dt_f) from the last rates.
 - `setup(system, integrator)`: called once before the run; `step(system, t, dt_max) -> dt`:
@@ -44,6 +44,8 @@ import math
 
 import numpy as np
 
+from ..registry import registrar
+
 
 class Scheme:
     """The defaults of the protocol above; a scheme overrides what it does differently."""
@@ -54,8 +56,8 @@ class Scheme:
     scalars: tuple = ()
     reads: tuple = ("v", "rho", "mass", "kind")
     writes: tuple = ()
-    kept: tuple = ()
     uses_pair_list = False  # its rates run over the System's Verlet list where one is kept
+    integrator = None  # an explicit scheme's integrator, given by `setup`
 
     # -- the case ---------------------------------------------------------------------------
     @classmethod
@@ -99,13 +101,13 @@ class Scheme:
 
     @property
     def evaluations_per_step(self) -> int:
-        return self.integrator.evaluations_per_step if getattr(self, "integrator", None) is not None else 1
+        return self.integrator.evaluations_per_step if self.integrator is not None else 1
 
     def state(self) -> dict:
-        return self.integrator.state() if getattr(self, "integrator", None) is not None else {}
+        return self.integrator.state() if self.integrator is not None else {}
 
     def set_state(self, state: dict) -> None:
-        if getattr(self, "integrator", None) is not None:
+        if self.integrator is not None:
             self.integrator.set_state(state)
 
     def drift(self, ps, dt: float) -> None:
@@ -140,19 +142,4 @@ class Scheme:
 
 
 SCHEMES: dict[str, type] = {}
-
-
-def register_scheme(cls: type) -> type:
-    """Add a scheme class to SCHEMES under its `name` (usable as a class decorator)."""
-    if not getattr(cls, "name", ""):
-        raise ValueError(f"{cls.__name__} has no name to register it by")
-    SCHEMES[cls.name] = cls
-    return cls
-
-
-def get_scheme(name: str) -> type:
-    """The scheme class called `name`; a ValueError naming the allowed names otherwise."""
-    try:
-        return SCHEMES[name]
-    except KeyError:
-        raise ValueError(f"scheme: unknown scheme {name!r}; allowed: {', '.join(SCHEMES)}") from None
+register_scheme = registrar(SCHEMES)  # a class decorator: adds a scheme class under its `name`

@@ -167,7 +167,6 @@ class TransportVelocity(Scheme):
     scalar_rates = {}
     reads = ("v", "rho", "mass", "kind", "mirror", "v_shift")
     writes = ("rho",)
-    kept = ("acc_tv_n",)
 
     def __post_init__(self):
         self.gravity = np.asarray(self.gravity, dtype=float)

@@ -37,6 +37,7 @@ from numba import njit, prange
 
 from ..boundaries.no_slip import apply_slip, no_slip_velocity
 from ..boundaries.repulsive import repulsive_pair
+from ..errors import CaseError
 from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import CellList, offsets, row_range
@@ -45,8 +46,6 @@ from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 from ..row_ranges import ROWS, each, serial_rows
-from ..boundaries.base import WallTreatment
-from ..errors import CaseError
 from .base import Scheme, register_scheme
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
@@ -470,10 +469,7 @@ class WCSPH(Scheme):
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
         for t in self.treatments:
             self.reads = self.reads + tuple(r for r in t.reads if r not in self.reads)
-        flags = [t for t in self.treatments if type(t).pair_flags is not WallTreatment.pair_flags]
-        self._pair_walls = flags[0] if flags else None  # the treatment whose particles the pair loop flags
-        self._passes = [t for t in self.treatments if type(t).pressure_pass is not WallTreatment.pressure_pass]
-        self._after = [t for t in self.treatments if type(t).after_rates is not WallTreatment.after_rates]
+        self._prm = {}  # the PairConstants, by (k_rep, inv_hr, laminar): they do not change during a run
 
     # -- the case ---------------------------------------------------------------------------
     @classmethod
@@ -532,21 +528,25 @@ class WCSPH(Scheme):
         self._buffers(ps.n)
         self.eos.state(ps.rho, self.p, self.c)
 
-    def constants(self, view, laminar: bool = True) -> PairConstants:
-        """The PairConstants of this scheme for the particle set `view` (laminar=False: without
-        the laminar term, as the wall forces are defined)."""
-        h = self.h
-        d = self.diffusion
-        c0 = self.eos.c0
-        nu = self.laminar.nu if (self.laminar is not None and laminar) else 0.0
-        _, k_rep, inv_hr = self.repulsion(view)
-        g = self.gravity
-        return PairConstants(
-            fac_g=self._sigma / h ** (self.dim + 2), inv_h=1.0 / h, h=h, r2max=self.radius**2, eta2=0.01 * h * h,
-            eta2_lap=1e-6 * h * h, av=self.viscosity.alpha * c0 * h, beta=self.viscosity.beta,
-            dhc0=d.delta * h * c0 if d is not None else 0.0,
-            hyd=self.eos.rho0 / c0**2 if (d is not None and d.hydrostatic_correction) else 0.0,
-            gx=float(g[0]), gy=float(g[1]), gz=float(g[2]), nu=nu, k_rep=k_rep, inv_hr=inv_hr)
+    def constants(self, k_rep: float, inv_hr: float, laminar: bool = True) -> PairConstants:
+        """The PairConstants of this scheme with the repulsive walls' k_rep and inv_hr (see
+        `repulsion`); laminar=False: without the laminar term, as the wall forces are defined.
+        Made once per key and kept."""
+        key = (k_rep, inv_hr, laminar)
+        prm = self._prm.get(key)
+        if prm is None:
+            h = self.h
+            d = self.diffusion
+            c0 = self.eos.c0
+            g = self.gravity
+            prm = self._prm[key] = PairConstants(
+                fac_g=self._sigma / h ** (self.dim + 2), inv_h=1.0 / h, h=h, r2max=self.radius**2, eta2=0.01 * h * h,
+                eta2_lap=1e-6 * h * h, av=self.viscosity.alpha * c0 * h, beta=self.viscosity.beta,
+                dhc0=d.delta * h * c0 if d is not None else 0.0,
+                hyd=self.eos.rho0 / c0**2 if (d is not None and d.hydrostatic_correction) else 0.0,
+                gx=float(g[0]), gy=float(g[1]), gz=float(g[2]),
+                nu=self.laminar.nu if (self.laminar is not None and laminar) else 0.0, k_rep=k_rep, inv_hr=inv_hr)
+        return prm
 
     def rates(self, ps, cl: CellList, sync=None):
         """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max.
@@ -562,10 +562,11 @@ class WCSPH(Scheme):
             if sync is not None:
                 sync(ps.rho)
         self.eos.state(ps.rho, self.p, self.c)
-        for t in self._passes:  # e.g. the ghost walls' pressure from the fluid
+        for t in self.treatments:  # their passes before the pressure terms (ghost walls' pressure)
             t.pressure_pass(self, ps, cl, sync)
         each(particle_terms, particle_terms_rows, ps.n, ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
-        prm = self.constants(ps)
+        rep, k_rep, inv_hr = self.repulsion(ps)
+        prm = self.constants(k_rep, inv_hr)
         vw = ps.v
         if prm.nu > 0.0:
             vw = self.vw
@@ -574,7 +575,6 @@ class WCSPH(Scheme):
             no_slip_velocity(ps.x, ps.v, ps.kind, off, ref_cells, cells, start, nx, ny, (0,) * dim, reach, self._ktag,
                              inv_h, r2max, vw)
             apply_slip(ps, vw)
-        rep = self.repulsion(ps)[0]
         continuity = not isinstance(self.density, Summation)
         dtag = (0,) * dim
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)
@@ -588,17 +588,20 @@ class WCSPH(Scheme):
         else:
             self._largest = wcsph_rates(self.packed, ps.kind, cells, start, nx, ny, dtag, reach, self._ktag, prm,
                                         continuity, vw, rep, self.acc, self.drho, self.mu_max)
-        for t in self._after:  # e.g. ghost walls: their density is not integrated
+        for t in self.treatments:  # their changes to the summed rates (ghost walls: density not integrated)
             t.after_rates(self, ps)
         return self.acc, self.drho
 
     def repulsion(self, ps):
-        """(rep, k_rep, inv_hr) for the rates loop: which particles repel, and how strongly."""
-        if self._pair_walls is None:
-            if self.no_rep.shape[0] != ps.n:
-                self.no_rep = np.zeros(ps.n, dtype=np.int8)
-            return self.no_rep, 0.0, 1.0
-        return self._pair_walls.pair_flags(ps, self)
+        """(rep, k_rep, inv_hr) for the pair loops: which particles of `ps` repel, and how
+        strongly (the pair flags of a treatment, boundaries/repulsive.py), or none."""
+        for t in self.treatments:
+            flags = t.pair_flags(ps, self)
+            if flags is not None:
+                return flags
+        if self.no_rep.shape[0] != ps.n:
+            self.no_rep = np.zeros(ps.n, dtype=np.int8)
+        return self.no_rep, 0.0, 1.0
 
     def time_step_limits(self) -> tuple[float, float]:
         """(dt_cv, dt_f) of Monaghan & Kos (1999) from the last rates:
@@ -617,9 +620,9 @@ class WCSPH(Scheme):
         cells, start, nx, ny, dim, reach = cl.args
         P = packed_rows(view.n)
         particle_terms(view.x, view.v, p, view.rho, view.mass, P)
-        rep = view.fields["rep"] if "rep" in view.fields else np.zeros(view.n, dtype=np.int8)
+        rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
-                         self._ktag, self.constants(view, laminar=False), view.v, rep, out)
+                         self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
 
     def preflight(self, system, report) -> float:
         """The Mach number of the expected flow (refused above MAX_MACH); returns the time step at
