@@ -1,29 +1,30 @@
-"""The CPU backend: its element-wise passes give the same state on one thread (small sets) as
-in the parallel loop, and its health check and good-state copy behave as the run expects."""
+"""The CPU backend and the integrators' wall-density floor: the health check and the good-state
+copy behave as the run expects, and dynamic walls never drop below rho0 whichever integrator
+updates them (the floor is applied in the integrators' own pass)."""
 import numpy as np
+import pytest
 
 import lisse
-from lisse import row_ranges
 from lisse.simulation import Simulation
 
 
-def _advance(serial_below, monkeypatch, steps=40):
-    monkeypatch.setattr(row_ranges, "SERIAL_BELOW", serial_below)  # the schemes' element-wise passes too
-    sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0))
-    assert sim.system.backend.serial_below is None  # the backend follows row_ranges.SERIAL_BELOW
+@pytest.mark.parametrize("integrator", ["leapfrog", "symplectic", "verlet"])
+def test_dynamic_walls_stay_at_or_above_rho0(integrator):
+    sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0, integrator=integrator))
     s = sim.system
+    assert s.wall_rho_floor == sim.case.rho0
     t = 0.0
-    for _ in range(steps):
+    lowest = np.inf
+    for _ in range(60):
         s.begin_step()
         t += sim.scheme.step(s, t, 1.0 - t)
-    o = np.argsort(s.particles.id)
-    return s.particles.x[o], s.particles.rho[o]
+        lowest = min(lowest, s.particles.rho[s.particles.kind != 0].min())
+    assert lowest >= sim.case.rho0
 
 
-def test_serial_and_parallel_passes_give_the_same_state(monkeypatch):
-    x1, r1 = _advance(10**9, monkeypatch)  # every element-wise pass on the calling thread
-    x2, r2 = _advance(0, monkeypatch)  # every pass in its parallel loop
-    assert np.array_equal(x1, x2) and np.array_equal(r1, r2)
+def test_no_floor_without_dynamic_walls():
+    sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0, boundary="ghost"))
+    assert sim.system.wall_rho_floor == -np.inf
 
 
 def test_health_check_flags_and_good_state_reuses_its_buffers():

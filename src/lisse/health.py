@@ -9,15 +9,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from .row_ranges import ROWS, each, serial_rows
 
-
-@njit(**serial_rows())
-def bad_flags_rows(lo, hi, x, v, rho, kind, rho_lo, rho_hi, out):
-    """Flag each particle's first fault into out (0: sound; the codes of CAUSES); return how many
-    of rows lo .. hi - 1 are flagged."""
+@njit(cache=True, parallel=True)
+def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
+    """Flag each particle's first fault into out (0: sound); return how many are flagged."""
     n = 0
-    for i in range(lo, hi):
+    for i in prange(x.shape[0]):
         f = 0
         for d in range(3):
             if not np.isfinite(x[i, d]):
@@ -34,30 +31,8 @@ def bad_flags_rows(lo, hi, x, v, rho, kind, rho_lo, rho_hi, out):
     return n
 
 
-@njit(cache=True, parallel=True)
-def bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
-    """bad_flags_rows over every particle, in ranges of ROWS side by side (row_ranges.py)."""
-    n_rows = x.shape[0]
-    n = 0
-    for chunk in prange((n_rows + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        n += bad_flags_rows(lo, min(lo + ROWS, n_rows), x, v, rho, kind, rho_lo, rho_hi, out)
-    return n
-
-
 CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite density",
           4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid)"}
-
-
-def report(ps, flags) -> dict:
-    """The report of a failed check from the flags of bad_flags: cause and the first offending particles."""
-    bad = np.nonzero(flags)[0]
-    return {
-        "cause": CAUSES[int(flags[bad[0]])],
-        "n_bad": int(len(bad)),
-        "particles": [{"id": int(ps.id[i]), "kind": int(ps.kind[i]), "x": ps.x[i].tolist(), "v": ps.v[i].tolist(),
-                       "rho": float(ps.rho[i]), "problem": CAUSES[int(flags[i])]} for i in bad[:10]],
-    }
 
 
 def check(ps, rho0: float, bounds: tuple[float, float] | None = None, flags: np.ndarray | None = None) -> dict | None:
@@ -67,6 +42,13 @@ def check(ps, rho0: float, bounds: tuple[float, float] | None = None, flags: np.
     lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
     if flags is None:
         flags = np.empty(ps.n, dtype=np.int8)
-    if each(bad_flags, bad_flags_rows, ps.n, ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
+    if _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
         return None
-    return report(ps, flags)
+    bad = np.nonzero(flags)[0]
+    first = bad[:10]
+    return {
+        "cause": CAUSES[int(flags[bad[0]])],
+        "n_bad": int(len(bad)),
+        "particles": [{"id": int(ps.id[i]), "kind": int(ps.kind[i]), "x": ps.x[i].tolist(), "v": ps.v[i].tolist(),
+                       "rho": float(ps.rho[i]), "problem": CAUSES[int(flags[i])]} for i in first],
+    }

@@ -21,17 +21,6 @@ per pair). See docs/results.md, "Thin parallel loops, serial block functions".
 """
 
 ROWS = 64  # particles per call of a serial rows function
-SERIAL_BELOW = 1000  # particles: below this, `each` runs an element-wise pass on the calling thread
-
-
-def each(parallel, rows, n: int, *args, serial_below: int | None = None):
-    """An element-wise pass over n rows: `rows(0, n, *args)` on the calling thread for fewer than
-    `serial_below` rows (default SERIAL_BELOW), else its thin parallel loop `parallel(*args)`. Below
-    about 1,000 rows a parallel loop's launch costs more than the work it shares out; above, two
-    threads win (measured in backends/cpu.py); the same arithmetic gives the same results."""
-    if n < (SERIAL_BELOW if serial_below is None else serial_below):
-        return rows(0, n, *args)
-    return parallel(*args)
 
 
 def serial_rows(fastmath=False) -> dict:

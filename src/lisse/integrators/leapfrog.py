@@ -11,20 +11,18 @@ see predicted values. After the drift the scheme may add to it (`scheme.drift`: 
 velocity of the tvf scheme). A wall particle's density is kept at or above the system's
 `wall_rho_floor` in the same pass (dynamic walls). Half the cost of the two-evaluation
 symplectic scheme. The integrator knows no physics: it asks the system for rates and
-constraints, and runs its updates through the system's backend (backends/cpu.py).
+constraints.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
-from ..row_ranges import ROWS, serial_rows
 
-
-@njit(**serial_rows())
-def kick_drift_rows(lo, hi, x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor):
+@njit(cache=True, parallel=True)
+def _kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor):
     h = 0.5 * dt
-    for i in range(lo, hi):
+    for i in prange(x.shape[0]):
         if summed and kind[i] == 0:  # fluid density by summation: recomputed, not integrated
             rho_half[i] = rho[i]
         else:
@@ -37,22 +35,12 @@ def kick_drift_rows(lo, hi, x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind
             v_half[i, d] = vh
             x[i, d] += dt * vh
             v[i, d] = vh + h * acc_n[i, d]
-    return 0
 
 
 @njit(cache=True, parallel=True)
-def kick_drift(x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor):
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        kick_drift_rows(lo, min(lo + ROWS, n), x, v, rho, acc_n, drho_n, dt, v_half, rho_half, kind, summed, floor)
-    return 0
-
-
-@njit(**serial_rows())
-def kick_rows(lo, hi, v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor):
+def _kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor):
     h = 0.5 * dt
-    for i in range(lo, hi):
+    for i in prange(v.shape[0]):
         if not (summed and kind[i] == 0):
             rho[i] = rho_half[i] + h * drho[i]
             if kind[i] != 0 and rho[i] < floor:
@@ -61,16 +49,6 @@ def kick_rows(lo, hi, v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, ki
         for d in range(3):
             v[i, d] = v_half[i, d] + h * acc[i, d]
             acc_n[i, d] = acc[i, d]
-    return 0
-
-
-@njit(cache=True, parallel=True)
-def kick(v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor):
-    n = v.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        kick_rows(lo, min(lo + ROWS, n), v, rho, acc, drho, dt, v_half, rho_half, acc_n, drho_n, kind, summed, floor)
-    return 0
 
 
 class Leapfrog:
@@ -100,7 +78,6 @@ class Leapfrog:
         self._limits = state.get("limits")
 
     def step(self, system, t: float, dt_max: float) -> float:
-        run = system.backend.each
         scheme = system.scheme
         if not self._primed:
             acc, drho = system.rates(t)
@@ -113,8 +90,8 @@ class Leapfrog:
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
-        run(kick_drift, kick_drift_rows, ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind,
-            system.summed_density, system.wall_rho_floor)
+        _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.v_half, ps.rho_half, ps.kind, system.summed_density,
+                    system.wall_rho_floor)
         scheme.drift(ps, dt)
         for f in system.scalars:
             a, half, rate = ps.fields[f], ps.fields[f + "_half"], ps.fields[f + "_rate_n"]
@@ -124,8 +101,8 @@ class Leapfrog:
         acc, drho = system.rates(t + dt)
         self._limits = system.time_step_limits()
         ps = system.particles
-        run(kick, kick_rows, ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n, ps.kind,
-            system.summed_density, system.wall_rho_floor)
+        _kick(ps.v, ps.rho, acc, drho, dt, ps.v_half, ps.rho_half, ps.acc_n, ps.drho_n, ps.kind, system.summed_density,
+              system.wall_rho_floor)
         for f, rate in system.scalar_rates.items():
             ps.fields[f][:] = ps.fields[f + "_half"] + 0.5 * dt * rate
             ps.fields[f + "_rate_n"][:] = rate

@@ -7,20 +7,17 @@ Corrector with the rates at the half step (a', D'):
   rho^{n+1} = rho (2 - eps) / (2 + eps),  eps = -(D' / rho') dt,
   x^{n+1} = x + dt (v^{n+1} + v) / 2.
 A wall particle's density is kept at or above the system's `wall_rho_floor` in the same pass
-(dynamic walls). The integrator knows no physics: it asks the system for rates and constraints,
-and runs its updates through the system's backend (backends/cpu.py).
+(dynamic walls). The integrator knows no physics: it asks the system for rates and constraints.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit, prange
 
-from ..row_ranges import ROWS, serial_rows
 
-
-@njit(**serial_rows())
-def predict_rows(lo, hi, x, v, rho, acc, drho, half, x0, v0, rho0, kind, summed, floor):
-    for i in range(lo, hi):
+@njit(cache=True, parallel=True)
+def _predict(x, v, rho, acc, drho, half, x0, v0, rho0, kind, summed, floor):
+    for i in prange(x.shape[0]):
         for d in range(3):
             x0[i, d] = x[i, d]
             v0[i, d] = v[i, d]
@@ -31,21 +28,11 @@ def predict_rows(lo, hi, x, v, rho, acc, drho, half, x0, v0, rho0, kind, summed,
             rho[i] += half * drho[i]
             if kind[i] != 0 and rho[i] < floor:
                 rho[i] = floor
-    return 0
 
 
 @njit(cache=True, parallel=True)
-def predict(x, v, rho, acc, drho, half, x0, v0, rho0, kind, summed, floor):
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        predict_rows(lo, min(lo + ROWS, n), x, v, rho, acc, drho, half, x0, v0, rho0, kind, summed, floor)
-    return 0
-
-
-@njit(**serial_rows())
-def correct_rows(lo, hi, x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, floor):
-    for i in range(lo, hi):
+def _correct(x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, floor):
+    for i in prange(x.shape[0]):
         if not (summed and kind[i] == 0):
             eps = -drho[i] / rho[i] * dt
             rho[i] = rho0[i] * (2.0 - eps) / (2.0 + eps)
@@ -55,16 +42,6 @@ def correct_rows(lo, hi, x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, f
             vn = v0[i, d] + dt * acc[i, d]
             x[i, d] = x0[i, d] + 0.5 * dt * (vn + v0[i, d])
             v[i, d] = vn
-    return 0
-
-
-@njit(cache=True, parallel=True)
-def correct(x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, floor):
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        correct_rows(lo, min(lo + ROWS, n), x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, floor)
-    return 0
 
 
 class Symplectic:
@@ -94,16 +71,16 @@ class Symplectic:
         acc, drho = system.rates(t)
         dt = min(self.timestep(*system.time_step_limits()), dt_max)
         ps = system.particles
-        system.backend.each(predict, predict_rows, ps.x, ps.v, ps.rho, acc, drho, 0.5 * dt, ps.x_n, ps.v_n, ps.rho_n,
-                            ps.kind, system.summed_density, system.wall_rho_floor)
+        _predict(ps.x, ps.v, ps.rho, acc, drho, 0.5 * dt, ps.x_n, ps.v_n, ps.rho_n, ps.kind, system.summed_density,
+                 system.wall_rho_floor)
         for f, rate in system.scalar_rates.items():
             ps.fields[f + "_n"][:] = ps.fields[f]
             ps.fields[f][:] += 0.5 * dt * rate
         system.constrain(t + 0.5 * dt)
         acc, drho = system.rates(t + 0.5 * dt)
         ps = system.particles
-        system.backend.each(correct, correct_rows, ps.x, ps.v, ps.rho, acc, drho, dt, ps.x_n, ps.v_n, ps.rho_n,
-                            ps.kind, system.summed_density, system.wall_rho_floor)
+        _correct(ps.x, ps.v, ps.rho, acc, drho, dt, ps.x_n, ps.v_n, ps.rho_n, ps.kind, system.summed_density,
+                 system.wall_rho_floor)
         for f, rate in system.scalar_rates.items():
             ps.fields[f][:] = ps.fields[f + "_n"] + dt * rate
         system.constrain(t + dt)

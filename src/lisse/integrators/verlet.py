@@ -4,19 +4,16 @@ eqs. 17-19). One rate evaluation per step.
   v^{n+1} = v^{n-1} + 2 dt a^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,  x^{n+1} = x^n + dt v^n + dt^2/2 a^n;
 every `euler_every` steps (default 40) an Euler step v^{n+1} = v^n + dt a^n, rho^{n+1} = rho^n + dt D^n
 decouples the two leapfrog chains. A wall particle's density is kept at or above the system's
-`wall_rho_floor` in the same pass (dynamic walls); the updates run through the system's backend.
+`wall_rho_floor` in the same pass (dynamic walls).
 """
 from __future__ import annotations
 
-import numpy as np
 from numba import njit, prange
 
-from ..row_ranges import ROWS, serial_rows
 
-
-@njit(**serial_rows())
-def verlet_rows(lo, hi, x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed, floor):
-    for i in range(lo, hi):
+@njit(cache=True, parallel=True)
+def _verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed, floor):
+    for i in prange(x.shape[0]):
         if not (summed and kind[i] == 0):  # fluid density by summation is recomputed, not integrated
             if euler:
                 rn = rho[i] + dt * drho[i]
@@ -34,16 +31,6 @@ def verlet_rows(lo, hi, x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind,
             x[i, d] += dt * v[i, d] + 0.5 * dt * dt * acc[i, d]
             v_prev[i, d] = v[i, d]
             v[i, d] = vn
-    return 0
-
-
-@njit(cache=True, parallel=True)
-def verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed, floor):
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        verlet_rows(lo, min(lo + ROWS, n), x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed, floor)
-    return 0
 
 
 class Verlet:
@@ -75,8 +62,8 @@ class Verlet:
         dt = min(self.timestep(*system.time_step_limits()), dt_max)
         ps = system.particles
         euler = self._count % self.euler_every == 0
-        system.backend.each(verlet, verlet_rows, ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler,
-                            ps.kind, system.summed_density, system.wall_rho_floor)
+        _verlet(ps.x, ps.v, ps.rho, acc, drho, dt, ps.v_prev, ps.rho_prev, euler, ps.kind, system.summed_density,
+                system.wall_rho_floor)
         for f, rate in system.scalar_rates.items():
             a, prev = ps.fields[f], ps.fields[f + "_prev"]
             new = (a if euler else prev) + (1.0 if euler else 2.0) * dt * rate

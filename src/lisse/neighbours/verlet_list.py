@@ -44,7 +44,6 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from ..row_ranges import ROWS, each, serial_rows
 from .cell_list import CellList, offsets, row_range
 
 SKIN = 0.05  # the extra reach, as a fraction of the support radius (see the module docstring)
@@ -96,25 +95,14 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahe
         ahead[i] = nbrs[k - 1] - i if k > offs[i] else 0
 
 
-@njit(**serial_rows())
-def _largest_shift2_rows(lo, hi, x, x0):
-    """The largest |x_i - x0_i|^2 [m^2] over rows lo .. hi - 1."""
+@njit(cache=True, parallel=True)
+def _largest_shift2(x, x0):
     m = 0.0
-    for i in range(lo, hi):
+    for i in prange(x.shape[0]):
         a = x[i, 0] - x0[i, 0]
         b = x[i, 1] - x0[i, 1]
         e = x[i, 2] - x0[i, 2]
         m = max(m, a * a + b * b + e * e)
-    return m
-
-
-@njit(cache=True, parallel=True)
-def _largest_shift2(x, x0):
-    n = x.shape[0]
-    m = 0.0
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        m = max(m, _largest_shift2_rows(lo, min(lo + ROWS, n), x, x0))
     return m
 
 
@@ -219,7 +207,7 @@ class VerletList:
         if x_built is not self._built_on or x.shape[0] + 1 != self.offs.shape[0]:
             return False
         limit = 0.5 * self.skin * self.radius
-        return each(_largest_shift2, _largest_shift2_rows, x.shape[0], x, x_built) <= limit * limit
+        return _largest_shift2(x, x_built) <= limit * limit
 
     def pairs(self, i: int) -> np.ndarray:
         """The listed neighbours j > i of particle i (for tests)."""

@@ -14,35 +14,22 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from ..row_ranges import ROWS, each, serial_rows
-
-
-@njit(**serial_rows())
-def tait_state_rows(lo, hi, rho, rho0, b, gamma, c0, pb, p, c):
-    """Pressure p and sound speed c of particles lo .. hi - 1 from their density (Tait)."""
-    half = 0.5 * (gamma - 1.0)
-    if gamma == 7.0:  # the usual exponent, without pow: r^7 = (r^3)^2 r, c ~ r^3
-        for i in range(lo, hi):
-            r = rho[i] / rho0
-            r3 = r * r * r
-            p[i] = b * (r3 * r3 * r - 1.0) + pb
-            c[i] = c0 * r3
-        return 0
-    for i in range(lo, hi):
-        r = rho[i] / rho0
-        p[i] = b * (r**gamma - 1.0) + pb
-        c[i] = c0 * r**half
-    return 0
-
 
 @njit(cache=True, parallel=True)
 def tait_state(rho, rho0, b, gamma, c0, pb, p, c):
     """Pressure p and sound speed c of every particle from its density (Tait)."""
-    n = rho.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        tait_state_rows(lo, min(lo + ROWS, n), rho, rho0, b, gamma, c0, pb, p, c)
-    return 0
+    half = 0.5 * (gamma - 1.0)
+    if gamma == 7.0:  # the usual exponent, without pow: r^7 = (r^3)^2 r, c ~ r^3
+        for i in prange(rho.shape[0]):
+            r = rho[i] / rho0
+            r3 = r * r * r
+            p[i] = b * (r3 * r3 * r - 1.0) + pb
+            c[i] = c0 * r3
+        return
+    for i in prange(rho.shape[0]):
+        r = rho[i] / rho0
+        p[i] = b * (r**gamma - 1.0) + pb
+        c[i] = c0 * r**half
 
 
 @dataclass(frozen=True)
@@ -67,4 +54,4 @@ class Tait:
         return self.rho0 * (1.0 + np.asarray(p, dtype=float) / self.b) ** (1.0 / self.gamma)
 
     def state(self, rho, p, c) -> None:
-        each(tait_state, tait_state_rows, rho.shape[0], rho, self.rho0, self.b, self.gamma, self.c0, self.background, p, c)
+        tait_state(rho, self.rho0, self.b, self.gamma, self.c0, self.background, p, c)

@@ -45,7 +45,7 @@ from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
-from ..row_ranges import ROWS, each, serial_rows
+from ..row_ranges import ROWS, serial_rows
 from .base import Scheme, register_scheme
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
@@ -64,12 +64,14 @@ def packed_rows(n: int) -> np.ndarray:
     return buf[k: k + n * PACKED].reshape(n, PACKED)
 
 
-@njit(**serial_rows())
-def particle_terms_rows(lo, hi, x, v, p, rho, mass, P):
-    """Pack what the pair loops read of particles lo .. hi - 1 into their rows of P: position [m],
-    velocity [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d]
-    (columns X0 .. V2)."""
-    for i in range(lo, hi):
+@njit(cache=True, parallel=True)
+def particle_terms(x, v, p, rho, mass, P):
+    """Pack what the pair loops read of each particle into its row of P: position [m], velocity
+    [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d] (columns
+    X0 .. V2). One row per neighbour instead of seven arrays: fewer cache lines a pair reads
+    (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the time on 2 threads, 0.99-1.10 x on
+    1; in-process A/B, median of per-round ratios)."""
+    for i in prange(p.shape[0]):
         P[i, X0] = x[i, 0]
         P[i, X1] = x[i, 1]
         P[i, X2] = x[i, 2]
@@ -80,19 +82,6 @@ def particle_terms_rows(lo, hi, x, v, p, rho, mass, P):
         P[i, PR] = p[i] / (rho[i] * rho[i])
         P[i, M] = mass[i]
         P[i, VOL] = mass[i] / rho[i]
-    return 0
-
-
-@njit(cache=True, parallel=True)
-def particle_terms(x, v, p, rho, mass, P):
-    """particle_terms_rows for every particle. One row per neighbour instead of seven arrays:
-    fewer cache lines a pair reads (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the
-    time on 2 threads, 0.99-1.10 x on 1; in-process A/B, median of per-round ratios)."""
-    n = p.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        particle_terms_rows(lo, min(lo + ROWS, n), x, v, p, rho, mass, P)
-    return 0
 
 
 @njit(cache=True, inline="always")
@@ -113,8 +102,12 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     The pressure and viscous forces are equal and opposite (a_a = m_b F, a_b = -m_a F), the
     continuity terms m_b v_ab . grad_a W_ab and m_a v_ab . grad_a W_ab share v_ab . grad W, and
     the diffusion terms change sign with rho_b - rho_a + (rho0 / c0^2) g . r_ab."""
+    # The constants read once, here: read from prm where they are used, the rates loop ran 9 %
+    # slower (paired, 1 thread, the dam break at t = 0.02 s).
+    fac_g, inv_h, h, r2max, eta2, eta2_lap = prm.fac_g, prm.inv_h, prm.h, prm.r2max, prm.eta2, prm.eta2_lap
+    av, beta, dhc0, hyd, nu, k_rep, inv_hr = prm.av, prm.beta, prm.dhc0, prm.hyd, prm.nu, prm.k_rep, prm.inv_hr
+    gx, gy, gz = prm.gx, prm.gy, prm.gz
     xa0, xa1, xa2, va0, va1, va2, rho_a, pr_a, ma, vol_a, vwa0, vwa1, vwa2 = own_a
-    r2max = prm.r2max
     r0 = xa0 - P[b, X0]
     r1 = 0.0
     r2_ = 0.0
@@ -127,7 +120,7 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
         rr += r2_ * r2_
     if rr >= r2max or rr < 1e-24 * r2max:
         return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-    fab = prm.fac_g * shape_dfq(kcode, rr**0.5 * prm.inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
+    fab = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r  [1/m^(d+2)], <= 0
     vr = (va0 - P[b, V0]) * r0
     if dim >= 2:
         vr += (va1 - P[b, V1]) * r1
@@ -136,15 +129,14 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     mb = P[b, M]
     # Artificial viscosity on approaching pairs, written without a branch (a mispredicted
     # branch per pair cost more than the arithmetic).
-    mu = min(vr, 0.0) / (rr + prm.eta2)  # mu_ab / h, <= 0
-    h = prm.h
-    visc = -prm.av * mu + prm.beta * h * h * mu * mu
+    mu = min(vr, 0.0) / (rr + eta2)  # mu_ab / h, <= 0
+    visc = -av * mu + beta * h * h * mu * mu
     fluid_b = kind[b] == 0
     if not fluid_b and rep[b]:
         # a repulsive wall particle (boundaries/repulsive.py): its force and the artificial
         # viscosity with rho_b = rho_a on the fluid; no pressure, no continuity term, and the wall
         # particle has no rates
-        s = repulsive_pair(rr, mb, ma, rho_a, visc, fab, prm.k_rep, prm.inv_hr)
+        s = repulsive_pair(rr, mb, ma, rho_a, visc, fab, k_rep, inv_hr)
         return (s * r0, s * r1, s * r2_ if dim >= 3 else 0.0, 0.0, 0.0, -mu), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     rho_b = P[b, RHO]
     dvr = vr * fab
@@ -157,14 +149,13 @@ def _pair(own_a, b, P, kind, vw, rep, dim, kcode, prm):
     b2 = sb * r2_ if dim >= 3 else 0.0
     dda = 0.0
     ddb = 0.0
-    if fluid_b and prm.dhc0 > 0.0:
-        gr = prm.gx * r0 + prm.gy * r1 + (prm.gz * r2_ if dim >= 3 else 0.0)
-        drh = 2.0 * (rho_b - rho_a + prm.hyd * gr) * fab
+    if fluid_b and dhc0 > 0.0:
+        gr = gx * r0 + gy * r1 + (gz * r2_ if dim >= 3 else 0.0)
+        drh = 2.0 * (rho_b - rho_a + hyd * gr) * fab
         dda = -drh * P[b, VOL]
         ddb = drh * vol_a
-    nu = prm.nu
     if nu > 0.0:  # laminar viscosity (Morris et al. 1997), with vw the velocity a wall enters with
-        lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + prm.eta2_lap)
+        lv = nu * (rho_a + rho_b) / (rho_a * rho_b) * fab * rr / (rr + eta2_lap)
         la = mb * lv
         lb = ma * lv
         a0 += la * (va0 - vw[b, 0])
@@ -564,7 +555,7 @@ class WCSPH(Scheme):
         self.eos.state(ps.rho, self.p, self.c)
         for t in self.treatments:  # their passes before the pressure terms (ghost walls' pressure)
             t.pressure_pass(self, ps, cl, sync)
-        each(particle_terms, particle_terms_rows, ps.n, ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
+        particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
         rep, k_rep, inv_hr = self.repulsion(ps)
         prm = self.constants(k_rep, inv_hr)
         vw = ps.v
