@@ -40,3 +40,37 @@ def test_health_check_flags_and_good_state_reuses_its_buffers():
     again = b.save_good(ps.fields)
     assert all(again[k] is first[k] for k in first) and np.isnan(again["rho"][0])
     assert b.count_outside(ps, *sim.system.domain) == 0
+
+
+def test_health_check_counts_the_domain_for_the_next_step_once():
+    """The health pass also counts fluid outside the domain; the next begin_step uses that count
+    once (the positions have not moved since), then counts itself again."""
+    sim = Simulation(lisse.builtin_case("hydrostatic", dp=0.1, t_end=0.1))
+    s = sim.system
+    b, ps = s.backend, s.particles
+    lo, hi = s.domain
+    fluid = np.nonzero(ps.kind == 0)[0]
+    ps.x[fluid[:3], 0] = hi[0] + 1.0  # three fluid particles beyond the domain
+    assert b.health(ps, s.density_bounds()) is None
+    assert b._outside == 3
+    n0 = ps.n
+    s.begin_step()  # uses the fused count: takes the three out
+    assert s.n_escaped == 3 and s.particles.n == n0 - 3
+    assert b._outside is None  # used once
+    assert b.count_outside(s.particles, lo, hi) == 0  # counted again, directly
+
+
+def test_fused_state_and_rows_match_the_two_passes():
+    """tait_particle_terms gives the same bits as the equation of state and particle_terms."""
+    from lisse.schemes.wcsph import packed_rows, particle_terms, tait_particle_terms
+
+    sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0))
+    ps, e = sim.system.particles, sim.system.scheme.eos
+    rng = np.random.default_rng(1)
+    rho = ps.rho * (1 + 0.01 * rng.standard_normal(ps.n))
+    p1, c1, p2, c2 = (np.zeros(ps.n) for _ in range(4))
+    P1, P2 = packed_rows(ps.n), packed_rows(ps.n)
+    e.state(rho, p1, c1)
+    particle_terms(ps.x, ps.v, p1, rho, ps.mass, P1)
+    tait_particle_terms(ps.x, ps.v, rho, ps.mass, e.rho0, e.b, e.gamma, e.c0, e.background, p2, c2, P2)
+    assert np.array_equal(p1, p2) and np.array_equal(c1, c2) and np.array_equal(P1, P2)

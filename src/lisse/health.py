@@ -11,9 +11,12 @@ from numba import njit, prange
 
 
 @njit(cache=True, parallel=True)
-def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
-    """Flag each particle's first fault into out (0: sound); return how many are flagged."""
+def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out, lo, hi, dim):
+    """Flag each particle's first fault into out (0: sound); return how many are flagged and,
+    in the same pass, how many fluid particles lie outside the box [lo, hi] (the domain; an
+    empty box, hi < lo, counts none)."""
     n = 0
+    n_out = 0
     for i in prange(x.shape[0]):
         f = 0
         for d in range(3):
@@ -28,22 +31,41 @@ def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out):
                 f = 4
         out[i] = f
         n += f != 0
-    return n
+        o = 0
+        for d in range(dim):
+            o |= (x[i, d] < lo[d]) | (x[i, d] > hi[d])
+        n_out += o & (kind[i] == 0)
+    return n, n_out
+
+
+_NO_BOX = (np.zeros(3), np.full(3, -1.0))
 
 
 CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite density",
           4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid)"}
 
 
+def scan(ps, bounds: tuple[float, float], flags: np.ndarray, box=None) -> tuple[int, int]:
+    """One pass over the particles: (particles flagged into flags, fluid particles outside the
+    box (lo, hi); 0 without a box)."""
+    b_lo, b_hi = box if box is not None else _NO_BOX
+    n_bad, n_out = _bad_flags(ps.x, ps.v, ps.rho, ps.kind, bounds[0], bounds[1], flags, b_lo, b_hi,
+                              ps.dim if box is not None else 0)
+    return int(n_bad), int(n_out)
+
+
 def check(ps, rho0: float, bounds: tuple[float, float] | None = None, flags: np.ndarray | None = None) -> dict | None:
     """None if every particle is sound, else a report: cause and the first offending particles.
     bounds: the fluid densities allowed (default [0.5, 2] rho0, a weakly-compressible liquid);
     flags: an int8 buffer of ps.n rows to flag into (a run's backend keeps one)."""
-    lo, hi = bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0)
     if flags is None:
         flags = np.empty(ps.n, dtype=np.int8)
-    if _bad_flags(ps.x, ps.v, ps.rho, ps.kind, lo, hi, flags) == 0:
-        return None
+    n_bad, _ = scan(ps, bounds if bounds is not None else (0.5 * rho0, 2.0 * rho0), flags)
+    return report(ps, flags) if n_bad else None
+
+
+def report(ps, flags: np.ndarray) -> dict:
+    """The report of the particles flagged by scan: cause and the first offending particles."""
     bad = np.nonzero(flags)[0]
     first = bad[:10]
     return {

@@ -2,9 +2,9 @@
 Numba on the host's cores.
 
 What the time loop does at each step on every particle outside the schemes' loops and the
-integrators' updates goes through one object, the System's `backend`: the count of particles
-outside the domain, the health check and the saved good state (copied into buffers it keeps,
-no allocation per copy). A later backend (GPU, domain decomposition) replaces this object; the
+integrators' updates goes through one object, the System's `backend`: the health check fused
+with the count of particles outside the domain (one pass), and the saved good state (copied
+into buffers it keeps, no allocation per copy). A later backend (GPU, domain decomposition) replaces this object; the
 schemes' neighbour loops and the integrators' updates are still their own modules' compiled
 loops (not yet behind the backend).
 
@@ -40,17 +40,27 @@ class CpuBackend:
         self.system = system
         self._flags = np.zeros(0, dtype=np.int8)
         self._good = None
+        self._outside = None  # the domain count of the last health check, until begin_step uses it
 
     def count_outside(self, ps, lo, hi) -> int:
-        """Number of fluid particles outside the box [lo, hi] (the domain)."""
+        """Number of fluid particles outside the box [lo, hi] (the domain). Right after a health
+        check (the time loop's order: check, callbacks, next step) the count that check made in
+        its pass is used, once; the positions have not moved since (the callbacks only reorder
+        them), and a periodic wrap in between only brings particles back inside, so a count of 0
+        is exact and a positive one sends the caller to its exact test."""
+        n, self._outside = self._outside, None
+        if n is not None:
+            return n
         return int(outside(ps.x, ps.kind, lo, hi, self.system.dim))
 
     def health(self, ps, bounds) -> dict | None:
-        """health.check with the flags in a buffer kept between steps: None if every particle is
-        sound, else the report."""
+        """The health check (health.py) with the flags in a buffer kept between steps, fused with
+        the count of fluid particles outside the domain that the next begin_step needs (one pass,
+        not two): None if every particle is sound, else the report."""
         if self._flags.shape[0] != ps.n:
             self._flags = np.empty(ps.n, dtype=np.int8)
-        return health.check(ps, 0.0, bounds, self._flags)
+        n_bad, self._outside = health.scan(ps, bounds, self._flags, self.system.domain)
+        return health.report(ps, self._flags) if n_bad else None
 
     def save_good(self, fields: dict) -> dict:
         """A copy of every particle field, into buffers kept from the last copy where the fields

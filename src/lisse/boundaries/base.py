@@ -17,7 +17,8 @@ run meets it:
 - `reads`: the particle fields the rates loops read for it.
 - `makes_images`: the loops see images of the fluid rather than only the particles (the image
   set of `images_for(system, grid)`, as boundaries/image_set.py describes); no Verlet list.
-- `pressure_pass(scheme, view, cl, sync)`: a pass before the pressure terms (the ghost state).
+- `pressure_pass(scheme, view, cl, sync)`, run where `changes_pressures` is True: a pass between the
+  equation of state and the pressure terms (the ghost state); without one the scheme fuses the two.
 - `pair_flags(view, scheme)`: what it adds to the pair terms of the WCSPH loop: (flags, k, inv_hr)
   of the repulsive force, or None.
 - `after_rates(scheme, view)`: a change to the rates once summed.
@@ -60,6 +61,8 @@ class WallTreatment:
 
     def images_for(self, system, grid):
         return None
+
+    changes_pressures = False  # True: pressure_pass sets pressures the pair terms read (the scheme runs it)
 
     def pressure_pass(self, scheme, view, cl, sync) -> None:
         pass

@@ -90,6 +90,8 @@ class GhostWall(WallTreatment):
     def add_fields(self, ps) -> None:
         ps.add_field("wall_acc", np.zeros((ps.n, 3)))  # the wall's acceleration (moving walls), m/s^2
 
+    changes_pressures = True
+
     def pressure_pass(self, scheme, view, cl, sync) -> None:
         """p and rho of every ghost wall particle of `view` from the fluid around it."""
         cells, start, nx, ny, dim, reach = cl.args

@@ -84,6 +84,34 @@ def particle_terms(x, v, p, rho, mass, P):
         P[i, VOL] = mass[i] / rho[i]
 
 
+@njit(cache=True, parallel=True)
+def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P):
+    """The Tait state (physics/eos.py: p, c) and particle_terms' packed rows in one pass, where no
+    wall treatment changes pressures in between: one parallel loop fewer a step, which on a busy
+    host costs as much as the loop's work (a launch waits for a free core). Same arithmetic as
+    the two passes, so the same bits."""
+    half = 0.5 * (gamma - 1.0)
+    for i in prange(rho.shape[0]):
+        r = rho[i] / rho0
+        if gamma == 7.0:
+            r3 = r * r * r
+            p[i] = b * (r3 * r3 * r - 1.0) + pb
+            c[i] = c0 * r3
+        else:
+            p[i] = b * (r**gamma - 1.0) + pb
+            c[i] = c0 * r**half
+        P[i, X0] = x[i, 0]
+        P[i, X1] = x[i, 1]
+        P[i, X2] = x[i, 2]
+        P[i, V0] = v[i, 0]
+        P[i, V1] = v[i, 1]
+        P[i, V2] = v[i, 2]
+        P[i, RHO] = rho[i]
+        P[i, PR] = p[i] / (rho[i] * rho[i])
+        P[i, M] = mass[i]
+        P[i, VOL] = mass[i] / rho[i]
+
+
 @njit(cache=True, inline="always")
 def _own(a, P, vw):
     """What _pair reads of particle a, read once for all of a's pairs."""
@@ -461,6 +489,8 @@ class WCSPH(Scheme):
         for t in self.treatments:
             self.reads = self.reads + tuple(r for r in t.reads if r not in self.reads)
         self._prm = {}  # the PairConstants, by (k_rep, inv_hr, laminar): they do not change during a run
+        # the treatments with a pass between the equation of state and the pair terms (ghost walls)
+        self._pressure_passes = tuple(t for t in self.treatments if t.changes_pressures)
 
     # -- the case ---------------------------------------------------------------------------
     @classmethod
@@ -552,10 +582,15 @@ class WCSPH(Scheme):
                               self._sigma / h**dim, inv_h, r2max, ps.rho)
             if sync is not None:
                 sync(ps.rho)
-        self.eos.state(ps.rho, self.p, self.c)
-        for t in self.treatments:  # their passes before the pressure terms (ghost walls' pressure)
-            t.pressure_pass(self, ps, cl, sync)
-        particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
+        if self._pressure_passes:
+            self.eos.state(ps.rho, self.p, self.c)
+            for t in self._pressure_passes:  # their passes before the pressure terms (ghost walls' pressure)
+                t.pressure_pass(self, ps, cl, sync)
+            particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
+        else:
+            e = self.eos
+            tait_particle_terms(ps.x, ps.v, ps.rho, ps.mass, e.rho0, e.b, e.gamma, e.c0, e.background, self.p, self.c,
+                                self.packed)
         rep, k_rep, inv_hr = self.repulsion(ps)
         prm = self.constants(k_rep, inv_hr)
         vw = ps.v
