@@ -83,6 +83,14 @@ def source_tree(rev: str, root: Path, tmp: Path) -> Path:
     return out / "src"
 
 
+def _value(text: str):
+    """A --set value: JSON (numbers, lists, quoted strings) or else the text itself."""
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("a", help="revision A (the reference), or WORKTREE")
@@ -100,7 +108,7 @@ def main(argv=None) -> int:
         procs = {}
         for rev in (args.a, args.b):
             env = dict(os.environ, PYTHONPATH=str(source_tree(rev, root, Path(tmp))))
-            overrides = json.dumps({k: json.loads(v) for k, v in (kv.split("=", 1) for kv in args.set)})
+            overrides = json.dumps({k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)})
             procs[rev] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end), args.case,
                                            "1" if args.whole else "0", overrides], env=env,
                                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)

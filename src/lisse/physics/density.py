@@ -29,9 +29,12 @@ class Summation:
     name: str = "summation"
 
 
-@njit(**serial_rows(True))
+@njit(**serial_rows())
 def _summation_density_rows(lo, hi, x, mass, kind, cells, start, nx, ny, dim, reach, ktag, fac_w, inv_h, r2max, rho):
-    """summation_density for rows lo .. hi - 1 (row_ranges.py)."""
+    """summation_density for rows lo .. hi - 1 (row_ranges.py). Compiled without fastmath: with
+    it, a run whose loops were just compiled and one that loaded them from Numba's cache gave the
+    hydrostatic tank 1.4e-9 m apart after 0.05 s (the only such loop of 16 configurations; tests/
+    test_compile_cache.py), so a resumed run could not match an uninterrupted one."""
     kcode = len(ktag) - 1  # a compile-time constant: see kernels/dispatch.py
     ry, rz = offsets(dim, reach)
     for i in range(lo, hi):
