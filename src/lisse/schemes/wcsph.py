@@ -64,6 +64,21 @@ def packed_rows(n: int) -> np.ndarray:
     return buf[k: k + n * PACKED].reshape(n, PACKED)
 
 
+@njit(cache=True, inline="always")
+def _pack_row(i, x, v, p, rho, mass, P):
+    """Particle i's row of P (columns X0 .. V2; particle_terms says what they hold)."""
+    P[i, X0] = x[i, 0]
+    P[i, X1] = x[i, 1]
+    P[i, X2] = x[i, 2]
+    P[i, V0] = v[i, 0]
+    P[i, V1] = v[i, 1]
+    P[i, V2] = v[i, 2]
+    P[i, RHO] = rho[i]
+    P[i, PR] = p[i] / (rho[i] * rho[i])
+    P[i, M] = mass[i]
+    P[i, VOL] = mass[i] / rho[i]
+
+
 @njit(cache=True, parallel=True)
 def particle_terms(x, v, p, rho, mass, P):
     """Pack what the pair loops read of each particle into its row of P: position [m], velocity
@@ -72,16 +87,7 @@ def particle_terms(x, v, p, rho, mass, P):
     (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the time on 2 threads, 0.99-1.10 x on
     1; in-process A/B, median of per-round ratios)."""
     for i in prange(p.shape[0]):
-        P[i, X0] = x[i, 0]
-        P[i, X1] = x[i, 1]
-        P[i, X2] = x[i, 2]
-        P[i, V0] = v[i, 0]
-        P[i, V1] = v[i, 1]
-        P[i, V2] = v[i, 2]
-        P[i, RHO] = rho[i]
-        P[i, PR] = p[i] / (rho[i] * rho[i])
-        P[i, M] = mass[i]
-        P[i, VOL] = mass[i] / rho[i]
+        _pack_row(i, x, v, p, rho, mass, P)
 
 
 @njit(cache=True, parallel=True)
@@ -100,16 +106,7 @@ def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P):
         else:
             p[i] = b * (r**gamma - 1.0) + pb
             c[i] = c0 * r**half
-        P[i, X0] = x[i, 0]
-        P[i, X1] = x[i, 1]
-        P[i, X2] = x[i, 2]
-        P[i, V0] = v[i, 0]
-        P[i, V1] = v[i, 1]
-        P[i, V2] = v[i, 2]
-        P[i, RHO] = rho[i]
-        P[i, PR] = p[i] / (rho[i] * rho[i])
-        P[i, M] = mass[i]
-        P[i, VOL] = mass[i] / rho[i]
+        _pack_row(i, x, v, p, rho, mass, P)
 
 
 @njit(cache=True, inline="always")
