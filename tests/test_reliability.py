@@ -149,7 +149,7 @@ def test_full_disk_gives_a_clear_error_and_keeps_the_checkpoint(tmp_path, monkey
     calls = {"n": 0}
 
     def failing(path, data):
-        if str(path).endswith(".vtu") and (out / "checkpoint.h5").exists():
+        if str(path).endswith((".vtu", ".xdmf")) and (out / "checkpoint.h5").exists():
             raise OSError(errno.ENOSPC, "No space left on device", str(path))
         return real(path, data)
 

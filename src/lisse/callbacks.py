@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .io import write_probes_csv, write_pvd, write_vtu
-
+from .io import write_probes_csv
+from .io.frames import FRAME_FORMATS
 
 SCALAR_NAMES = {"T": "temperature", "e": "energy"}
 
@@ -52,35 +52,53 @@ class Every:
 
 
 class FrameWriter(Callback):
-    """VTU frames and the PVD collection, about `frames` over the run plus the first and last."""
+    """Frames and their index, about `frames` over the run plus the first and last, in the
+    case's frame format (io/frames.py), fields and precision.
 
-    def __init__(self, out: Path, frames: int, t_end: float):
+    Each frame lists the particles by creation number. Fields: velocity (3 components), density,
+    pressure, kind, id, and temperature / energy where the run has them (`fields`: a subset);
+    real fields as float32 with precision "single", positions always as float64; kind as uint8,
+    id as int32 while the ids fit."""
+
+    def __init__(self, out: Path, frames: int, t_end: float, fmt: str = "xdmf", fields: tuple = (),
+                 precision: str = "double", level: int = 1):
         self.out = Path(out)
         self.every = Every(t_end / frames)
-        self.entries: list[tuple[float, str]] = []
+        self.format = FRAME_FORMATS[fmt](level)
+        self.fields = tuple(fields)
+        self.real = np.float32 if precision == "single" else np.float64
+        self.entries: list[dict] = []
         self.io_s = 0.0
+
+    def frame_data(self, system) -> tuple[np.ndarray, dict]:
+        ps = system.particles
+        order = ps.by_id()
+        real = self.real
+        data = {"velocity": lambda: ps.v[order].astype(real),
+                "density": lambda: ps.rho[order].astype(real),
+                "pressure": lambda: np.asarray(system.scheme.p)[order].astype(real),
+                "kind": lambda: ps.kind[order].astype(np.uint8),
+                "id": lambda: ps.id[order].astype(np.int32 if ps.n == 0 or ps.id.max() < 2**31 else np.int64)}
+        for f in system.scalars:  # temperature "T", specific internal energy "e"
+            data[SCALAR_NAMES.get(f, f)] = lambda f=f: ps.fields[f][order].astype(real)
+        wanted = [k for k in data if not self.fields or k in self.fields]
+        return ps.x[order, : system.dim], {k: data[k]() for k in wanted}
 
     def write(self, sim) -> None:
         t0 = time.perf_counter()
         system = sim.system
         system.refresh()
-        ps = system.particles
-        order = ps.by_id()
-        name = f"particles_{len(self.entries):04d}.vtu"
-        data = {"velocity": ps.v[order], "density": ps.rho[order], "pressure": system.scheme.p[order],
-                "kind": ps.kind[order].astype(np.int32), "id": ps.id[order]}
-        for f in system.scalars:  # temperature "T", specific internal energy "e"
-            data[SCALAR_NAMES.get(f, f)] = ps.fields[f][order]
-        write_vtu(self.out / name, ps.x[order, : system.dim], data)
-        self.entries.append((sim.t, name))
-        write_pvd(self.out / "particles.pvd", self.entries)
+        points, data = self.frame_data(system)
+        self.entries.append(self.format.write(self.out, len(self.entries), sim.t, points, data))
+        self.format.write_index(self.out, self.entries)
         self.io_s += time.perf_counter() - t0
 
     def state(self) -> dict:
         return {"entries": self.entries, "k": self.every.k}
 
     def set_state(self, state: dict) -> None:
-        self.entries = [(float(t), str(f)) for t, f in state["entries"]]
+        self.entries = [dict(e) if isinstance(e, dict) else {"t": float(e[0]), "file": str(e[1])}
+                        for e in state["entries"]]
         self.every.k = int(state["k"])
 
     def start(self, sim) -> None:
@@ -93,7 +111,7 @@ class FrameWriter(Callback):
             self.write(sim)
 
     def finish(self, sim) -> None:
-        if self.entries[-1][0] < sim.t:
+        if self.entries[-1]["t"] < sim.t:
             self.write(sim)
 
 

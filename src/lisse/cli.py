@@ -14,6 +14,7 @@ from . import __version__
 from .case import CaseError, apply_overrides, case_to_toml, load_case
 from .cases import BUILTIN, builtin_case, description
 from .errors import RunStopped
+from .io import frames
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -139,14 +140,14 @@ def _picture(args) -> int:
     return 0
 
 
-RUN_FILES = ("particles.pvd", "probes.csv", "summary.json", "checkpoint.h5", "last_good.h5", "blowup.json",
+RUN_FILES = ("probes.csv", "summary.json", "checkpoint.h5", "last_good.h5", "blowup.json",
              "escaped.csv")
 
 
 def _clear_run_folder(out: Path) -> None:
     """Remove what an earlier run wrote (and only that) before --overwrite starts again."""
     for f in out.iterdir():
-        if f.name in RUN_FILES or (f.name.startswith("particles_") and f.suffix == ".vtu"):
+        if f.name in RUN_FILES or frames.owns(f.name):
             f.unlink()
 
 

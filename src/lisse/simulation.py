@@ -15,6 +15,7 @@ import signal
 import sys
 import threading
 import time
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,6 +114,7 @@ class Simulation:
     def _arrays(self) -> dict:
         s = self.system
         arrays = {"escaped_ids": np.array(s.escaped_ids, dtype=np.int64),
+                  "escapes": np.array(s.escapes, dtype=float).reshape(-1, 2 + 2 * s.dim),
                   "crossed_ids": np.array(sorted(s.crossed_ids), dtype=np.int64)}
         for cb in self.callbacks:
             if isinstance(cb, ProbeRecorder):
@@ -146,6 +148,7 @@ class Simulation:
         s.n_escaped = int(meta["n_escaped"])
         s.n_bounced = int(meta.get("n_bounced", 0))
         s.escaped_ids = arrays["escaped_ids"].tolist()
+        s.escapes = arrays["escapes"].tolist() if "escapes" in arrays else []
         s.crossed_ids = set(arrays["crossed_ids"].tolist())
         for cb in self.callbacks:
             st = meta["callbacks"].get(type(cb).__name__)
@@ -170,7 +173,8 @@ class Simulation:
         self.callbacks = [recorder]
         writer = None
         if out_path is not None:
-            writer = FrameWriter(out_path, case.frames, case.t_end)
+            writer = FrameWriter(out_path, case.frames, case.t_end, case.frame_format, case.frame_fields,
+                                 case.frame_precision, case.frame_compression)
             self.callbacks.append(writer)
             self.callbacks.append(Checkpointer(out_path, case.checkpoint_every or case.t_end / 10.0))
         if progress:
@@ -261,7 +265,8 @@ class Simulation:
             "dt_min": float(self.dt_min) if np.isfinite(self.dt_min) else self.dt, "dt_max": float(self.dt_max),
             "wall_s": loop_s + self.loop_s_before, "first_step_s": first_s, "io_s": io_s,
             "us_per_particle_step": us,
-            "n_escaped": system.n_escaped, "n_wall_crossings": len(system.crossed_ids),
+            "n_escaped": system.n_escaped,
+            "escaped_how": dict(Counter(row[-1] for row in system.escape_rows())), "n_wall_crossings": len(system.crossed_ids),
             "n_mirror_bounces": system.n_bounced,
             "mass_error": float(abs(ps.mass.sum() - system.total_mass0) / system.total_mass0),
             "threads": self.threads, "lisse_version": __version__,
@@ -270,8 +275,14 @@ class Simulation:
     def _write_escaped(self, out_path) -> None:
         from .io.atomic import write_text
 
-        ids = self.system.escaped_ids
-        write_text(out_path / "escaped.csv", "id\n" + "".join(f"{i}\n" for i in ids))
+        d = self.system.dim
+        ax = ("x", "y", "z")[:d]
+        head = ["id", "t", *ax, *(f"v{a}" for a in ax), "side", "how"]
+        lines = [",".join(head)]
+        for i, t, x, v, side, how in self.system.escape_rows():
+            lines.append(",".join([str(i), f"{t:.10g}", *(f"{c:.10g}" for c in x), *(f"{c:.10g}" for c in v), side,
+                                   how]))
+        write_text(out_path / "escaped.csv", "\n".join(lines) + "\n")
 
     # -- early stops ------------------------------------------------------------------------
     def _snapshot(self):

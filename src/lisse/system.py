@@ -26,6 +26,8 @@ from .neighbours import CellList, Grid
 from .neighbours.verlet_list import MAX_BYTES as LIST_MAX_BYTES
 from .neighbours.verlet_list import VerletList, list_bytes
 from .particles import FLUID, WALL, ParticleSet
+
+AXIS_NAMES = ("x", "y", "z")
 from .physics.conduction import HeatConduction, conduction_rates
 from .physics.shifting import ParticleShifting, shifting_displacement
 from .schemes import SCHEMES
@@ -96,6 +98,7 @@ class System:
         self.n_bounced = 0  # fluid particles put back through a mirror wall (boundaries/mirror.py)
         self.t_now = 0.0
         self.escaped_ids: list[int] = []
+        self.escapes: list[list[float]] = []  # [id, t, x (dim), v (dim)] of each particle taken out
         self.crossed_ids: set[int] = set()
         self.total_mass0 = float(self.particles.mass.sum())
         self.backend = CpuBackend(self)
@@ -427,8 +430,37 @@ class System:
         out = np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)
         if out.any():
             self.escaped_ids.extend(int(i) for i in ps.id[out])
+            d = self.dim
+            for i in np.flatnonzero(out):
+                self.escapes.append([float(ps.id[i]), self.t_now, *ps.x[i, :d].tolist(), *ps.v[i, :d].tolist()])
             self.n_escaped += int(out.sum())
             ps.keep(~out)
+
+    def escape_rows(self) -> list[tuple]:
+        """(id, t [s], x [m], v [m/s], side, how) of each particle taken out: the face of the domain
+        it left by ("x-", "y+", ...) and how: "over the top" (the open top of a tank, a splash),
+        "through a wall" (a face of the domain that is a tank's wall, below its rim, or a particle
+        noted inside a wall before it left: a leak), or "out of the domain" (a face the case leaves open)."""
+        lo, hi = self.domain
+        d = self.dim
+        tanks = [w.body for w in self.case.walls if isinstance(w.body, Tank)]
+        walled = self.case.domain is None and bool(tanks)
+        rim = max((t.hi[-1] for t in tanks), default=np.inf)  # above it the side walls end
+        rows = []
+        for r in self.escapes:
+            x = np.asarray(r[2: 2 + d])
+            below, above = lo - x, x - hi
+            k = int(np.argmax(np.maximum(below, above)))
+            plus = above[k] >= below[k]
+            side = f"{AXIS_NAMES[k]}{'+' if plus else '-'}"
+            if int(r[0]) in self.crossed_ids or (walled and not (plus and k == d - 1) and x[d - 1] <= rim):
+                how = "through a wall"
+            elif walled:
+                how = "over the top"
+            else:
+                how = "out of the domain"
+            rows.append((int(r[0]), r[1], r[2: 2 + d], r[2 + d: 2 + 2 * d], side, how))
+        return rows
 
     def note_wall_crossings(self) -> None:
         ps = self.particles

@@ -96,3 +96,17 @@ def test_dotted_overrides_reach_any_field():
             apply_overrides(lisse.builtin_case("drop-splash"), [bad])
         for w in words:
             assert w in str(e.value), str(e.value)
+
+
+def test_frame_options_from_toml_and_back(tmp_path):
+    from lisse.case import case_to_toml
+
+    case = case_from_dict({**BASE, "frame_fields": ["pressure", "velocity"], "frame_format": "vtu",
+                           "frame_precision": "double", "frame_compression": 0})
+    assert case.frame_fields == ("pressure", "velocity") and case.frame_format == "vtu"
+    f = tmp_path / "c.toml"
+    f.write_text(case_to_toml(case))
+    assert load_case(f) == case
+    with pytest.raises(CaseError) as e:
+        case_from_dict({**BASE, "frame_fields": "pressure"})
+    assert "frame_fields" in str(e.value) and "list" in str(e.value)

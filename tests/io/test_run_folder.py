@@ -1,4 +1,5 @@
-"""Run folder: VTU frames read by an independent reader (meshio), probes.csv, summary.json."""
+"""Run folder: XDMF/HDF5 and VTU frames read by an independent reader (meshio), probes.csv,
+summary.json."""
 import json
 
 import numpy as np
@@ -10,8 +11,77 @@ from lisse.io import read_pvd
 meshio = pytest.importorskip("meshio")
 
 
-def test_vtu_frames_read_by_meshio(small_run):
+def _xdmf_frames(index):
+    """[(t, points, point data)] of every frame of an XDMF index, read by meshio (its time-series
+    reader gives the first frame's points and every frame's data; each frame's own points are
+    read by the same reader's data-item reader)."""
+    out = []
+    with meshio.xdmf.TimeSeriesReader(index) as rd:
+        rd.read_points_cells()
+        for k in range(rd.num_steps):
+            t, pd, _ = rd.read_data(k)
+            geo = [c for c in rd.collection[k] if c.tag == "Geometry"][0]
+            out.append((t, rd._read_data_item(list(geo)[0]), pd))
+    return out
+
+
+def test_xdmf_frames_read_by_meshio(small_run):
     out, res = small_run
+    frames = _xdmf_frames(out / "particles.xdmf")
+    assert len(frames) == 6  # the initial frame + 5
+    times = [t for t, _, _ in frames]
+    assert times[0] == 0.0 and times[-1] == pytest.approx(0.05)
+    assert np.all(np.diff(times) > 0)
+    n = res.summary["n_fluid"] + res.summary["n_boundary"]
+    for _, points, pd in frames:
+        assert points.shape == (n, 3)
+        assert set(pd) == {"velocity", "density", "pressure", "kind", "id"}
+        assert pd["velocity"].shape == (n, 3) and pd["velocity"].dtype == np.float32  # single precision
+        assert set(np.unique(pd["kind"])) == {0, 1}
+        assert np.all(np.isfinite(pd["pressure"])) and np.all(pd["density"] > 900)
+    # the last frame matches the final state of the run, particle by particle: positions exactly
+    # (written in double), fields to single precision
+    _, points, pd = frames[-1]
+    ps = res.system.particles
+    order = ps.by_id()
+    assert np.array_equal(pd["id"], ps.id[order])
+    assert np.array_equal(points[:, :2], ps.x[order, :2]) and np.all(points[:, 2] == 0.0)
+    assert np.allclose(pd["density"], ps.rho[order], rtol=1e-7, atol=0)
+    assert not any(p.suffix == ".vtu" for p in out.iterdir())
+
+
+def test_frame_options_fields_precision_and_vtu(tmp_path):
+    """frame_fields picks the fields, frame_precision = "double" keeps them exact, and
+    frame_format = "vtu" writes the VTK XML frames with the same content."""
+    kw = dict(dp=1 / 15, t_end=0.02, frames=2)
+    a = lisse.run("hydrostatic", out=tmp_path / "a", frame_fields=["pressure", "id"], frame_precision="double",
+                  frame_compression=0, **kw)
+    b = lisse.run("hydrostatic", out=tmp_path / "b", frame_format="vtu", frame_precision="double", **kw)
+    fa = _xdmf_frames(tmp_path / "a" / "particles.xdmf")
+    assert set(fa[-1][2]) == {"pressure", "id"} and fa[-1][2]["pressure"].dtype == np.float64
+    entries = read_pvd(tmp_path / "b" / "particles.pvd")
+    assert [t for t, _ in entries] == pytest.approx([t for t, _, _ in fa], rel=1e-8)  # the PVD keeps 9 digits
+    m = meshio.read(entries[-1][1])
+    assert np.array_equal(np.ravel(m.point_data["pressure"]), fa[-1][2]["pressure"])
+    assert np.array_equal(m.points, fa[-1][1])
+    assert a.summary["steps"] == b.summary["steps"]
+    run = lisse.load_run(tmp_path / "b")
+    assert len(run) == 3 and np.array_equal(run.frame(-1)["p"], fa[-1][2]["pressure"])
+
+
+@pytest.mark.parametrize("field, value, allowed", [("frame_format", "vtk", "xdmf, vtu"),
+                                                   ("frame_precision", "half", "single, double"),
+                                                   ("frame_compression", 10, "0 (none) to 9"),
+                                                   ("frame_fields", ("speed",), "velocity, density")])
+def test_bad_frame_options_are_named(field, value, allowed):
+    with pytest.raises(lisse.CaseError) as e:
+        lisse.builtin_case("hydrostatic", **{field: value})
+    assert field in str(e.value) and allowed in str(e.value)
+
+
+def test_vtu_frames_read_by_meshio(tmp_path):
+    out = tmp_path / "vtu"
+    res = lisse.run("hydrostatic", out=out, dp=1 / 15, t_end=0.05, frames=5, frame_format="vtu")
     entries = read_pvd(out / "particles.pvd")
     assert len(entries) == 6  # the initial frame + 5
     times = [t for t, _ in entries]
@@ -67,7 +137,7 @@ def test_load_run(small_run):
 @pytest.mark.parametrize("name, field", [("sod", "energy"), ("heat-1d", "temperature")])
 def test_1d_frames_with_their_extra_fields(tmp_path, name, field):
     case = lisse.builtin_case(name, t_end=lisse.builtin_case(name).t_end / 10)
-    res = lisse.Simulation(case).run(tmp_path / name)
+    res = lisse.Simulation(case.with_overrides(frame_format="vtu", frame_precision="double")).run(tmp_path / name)
     entries = read_pvd(tmp_path / name / "particles.pvd")
     m = meshio.read(entries[-1][1])
     ps = res.system.particles

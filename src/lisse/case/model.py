@@ -14,6 +14,7 @@ from ..boundaries import BOUNDARIES
 from ..errors import CaseError
 from ..geometry import Box, Shape, Tank
 from ..integrators import INTEGRATORS
+from ..io.frames import FRAME_FORMATS
 from ..kernels import KERNELS
 from ..schemes import SCHEMES
 
@@ -21,6 +22,8 @@ DENSITY_MODELS = ("continuity", "summation")
 VISCOSITY_MODELS = ("artificial", "laminar")
 SLIPS = ("free-slip", "no-slip")
 AXES = ("x", "y", "z")
+FRAME_FIELDS = ("velocity", "density", "pressure", "kind", "id", "temperature", "energy")
+PRECISIONS = ("single", "double")
 
 
 @dataclass(frozen=True)
@@ -136,12 +139,22 @@ class Case:
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")
     frames: int = opt(50, "", "output frames over the run, besides the initial one")
+    frame_format: str = opt("xdmf", "", "format of the frames: xdmf (particles.xdmf + one compressed HDF5 file a "
+                            "frame; ParaView, VisIt, meshio) or vtu (particles.pvd + VTK XML files, uncompressed)")
+    frame_fields: tuple = opt((), "", "fields written in each frame besides the positions, among "
+                              + ", ".join(FRAME_FIELDS) + " (temperature and energy where the run has them); "
+                              "default: all")
+    frame_precision: str = opt("single", "", "precision of the frames' fields: single (float32) or double; the "
+                               "positions are always written in double")
+    frame_compression: int = opt(1, "", "deflate level of xdmf frames, 0 (none) to 9")
     probe_every: float | None = opt(None, "s", "probe sampling interval; default t_end / 300")
     checkpoint_every: float | None = opt(None, "s", "checkpoint interval; default t_end / 10")
 
     def __post_init__(self):
         object.__setattr__(self, "walls", tuple(w if isinstance(w, Wall) else Wall(w) for w in self.walls))
         object.__setattr__(self, "periodic", tuple(self.periodic))
+        if isinstance(self.frame_fields, list):
+            object.__setattr__(self, "frame_fields", tuple(self.frame_fields))
         self.validate()
 
     # -- validation -------------------------------------------------------------------------
@@ -193,6 +206,17 @@ class Case:
             bad("integrator", self.integrator, ", ".join(INTEGRATORS))
         if not isinstance(self.frames, int) or self.frames < 1:
             bad("frames", self.frames, "an integer >= 1")
+        if not isinstance(self.frame_format, str) or self.frame_format not in FRAME_FORMATS:
+            bad("frame_format", self.frame_format, ", ".join(FRAME_FORMATS))
+        if not isinstance(self.frame_precision, str) or self.frame_precision not in PRECISIONS:
+            bad("frame_precision", self.frame_precision, ", ".join(PRECISIONS))
+        if (not isinstance(self.frame_compression, int) or isinstance(self.frame_compression, bool)
+                or not 0 <= self.frame_compression <= 9):
+            bad("frame_compression", self.frame_compression, "an integer from 0 (none) to 9")
+        if (not isinstance(self.frame_fields, tuple) or not all(f in FRAME_FIELDS for f in self.frame_fields)
+                or len(set(self.frame_fields)) != len(self.frame_fields)):
+            bad("frame_fields", list(self.frame_fields) if isinstance(self.frame_fields, tuple) else self.frame_fields,
+                "a list of distinct names among " + ", ".join(FRAME_FIELDS) + " (empty: all)")
         for name in ("probe_every", "checkpoint_every"):
             v = getattr(self, name)
             if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):

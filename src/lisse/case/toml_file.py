@@ -65,7 +65,7 @@ def _scalar_types() -> dict:
 
 
 _SCALAR_TYPES = _scalar_types()
-_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain"}
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain", "frame_fields"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 
 
@@ -346,6 +346,11 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
         if not isinstance(per, list) or not all(isinstance(a, str) for a in per):
             raise CaseError(f"periodic: got {per!r}; allowed: a list of axis names, e.g. [\"x\"]")
         kw["periodic"] = tuple(per)
+    if "frame_fields" in data:
+        ff = data["frame_fields"]
+        if not isinstance(ff, list) or not all(isinstance(a, str) for a in ff):
+            raise CaseError(f"frame_fields: got {ff!r}; allowed: a list of field names, e.g. [\"velocity\", \"pressure\"]")
+        kw["frame_fields"] = tuple(ff)
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
     names = [p.name for p in probes]
     if len(set(names)) != len(names):
@@ -390,6 +395,8 @@ def case_to_toml(case: Case) -> str:
             lines.append(f"{name} = {_fmt(v)}")
     if case.periodic:
         lines.append(f"periodic = {_fmt(list(case.periodic))}")
+    if case.frame_fields:
+        lines.append(f"frame_fields = {_fmt(list(case.frame_fields))}")
     if case.domain is not None:
         lines.append(f"domain = {{ lo = {_fmt(case.domain.lo)}, hi = {_fmt(case.domain.hi)} }}")
     for name in _SCALAR_TYPES:

@@ -1,6 +1,7 @@
 """The run folder: what `lisse run` writes and `lisse.load_run` reads back.
 
-  particles.pvd, particles_NNNN.vtu   frames (position, velocity, density, pressure, kind, id)
+  particles.xdmf, particles_NNNN.h5   frames (position, velocity, density, pressure, kind, id);
+                                      or particles.pvd, particles_NNNN.vtu (io/frames.py)
   probes.csv                          header row `t,<probe>,...`, one row per sample, SI units
   summary.json                        the run's facts (case, sizes, steps, timings, escapes, ...)
 """
@@ -15,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .atomic import write_text
-from .vtk import read_pvd, read_vtu
+from .frames import find_index
 
 
 def write_probes_csv(path, names: list[str], rows: list[list[float]]) -> None:
@@ -40,11 +41,12 @@ class Run:
     probes: dict
     times: np.ndarray
     _files: list
+    _format: type | None = None
 
     def frame(self, k: int) -> dict:
         """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays, and T
         (temperature) and e (specific internal energy) where the run has them."""
-        points, data = read_vtu(self._files[k])
+        points, data = self._format.read_frame(self._files[k])
         dim = int(self.summary.get("dim", 3))
         out = {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
                "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
@@ -72,5 +74,6 @@ def load_run(path) -> Run:
             cols = list(zip(*rows[1:])) if len(rows) > 1 else [[] for _ in rows[0]]
             for name, col in zip(rows[0], cols):
                 probes[name] = np.array(col, dtype=float)
-    entries = read_pvd(path / "particles.pvd") if (path / "particles.pvd").is_file() else []
-    return Run(path, summary, probes, np.array([t for t, _ in entries]), [f for _, f in entries])
+    fmt, index = find_index(path)
+    entries = fmt.read_index(index) if fmt is not None else []
+    return Run(path, summary, probes, np.array([t for t, _ in entries]), [f for _, f in entries], fmt)

@@ -87,12 +87,22 @@ def _n(result) -> int:
 
 # -- hydrostatic ----------------------------------------------------------------------------------
 def hydrostatic(ctx: Context) -> Outcome:
+    return _still_tank(ctx, "hydrostatic", dict(dp=1 / 21, t_end=4.0), window=1.0, threshold=1.0)
+
+
+def hydrostatic_3d(ctx: Context) -> Outcome:
+    """The 3D still tank: floor pressure within 0.5 % of rho0 g H (issue target), at rest."""
+    return _still_tank(ctx, "hydrostatic-3d", dict(dp=0.1, t_end=1.0), window=0.5, threshold=0.5)
+
+
+def _still_tank(ctx: Context, name: str, quick: dict, window: float, threshold: float) -> Outcome:
+    """Still water 1 m deep: the floor gauge's mean over the last `window` seconds against
+    rho0 g H (threshold in %), the largest speed at the end against sqrt(g H) (1 %), no escapes."""
     rho0, g, H = 1000.0, 9.81, 1.0
-    kw = dict(dp=1 / 21, t_end=4.0) if ctx.quick else {}
-    res, run, wall = ctx.simulate("hydrostatic", **kw)
+    res, run, wall = ctx.simulate(name, **(quick if ctx.quick else {}))
     t, p = run.probes["t"], run.probes["bottom"]
     t_end = res.summary["t_end"]
-    mean = float(p[t >= t_end - 1.0].mean())
+    mean = float(p[t >= t_end - window].mean())
     ps = res.system.particles
     vmax = float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
     plt = figure_module()
@@ -103,12 +113,13 @@ def hydrostatic(ctx: Context) -> Outcome:
     ax.set_ylabel("pressure [Pa]")
     ax.set_ylim(0.9 * rho0 * g * H, 1.1 * rho0 * g * H)
     ax.legend()
-    ax.set_title("hydrostatic tank: floor pressure")
-    return Outcome("hydrostatic", [
-        Metric(f"floor pressure error, mean over the last 1 s", abs(mean / (rho0 * g * H) - 1) * 100, 1.0, unit="%"),
+    ax.set_title(f"{name}: floor pressure ({res.summary['dim']}D)")
+    return Outcome(name, [
+        Metric(f"floor pressure error, mean over the last {window:g} s", abs(mean / (rho0 * g * H) - 1) * 100,
+               threshold, unit="%"),
         Metric("largest speed at the end / sqrt(g H)", vmax / math.sqrt(g * H) * 100, 1.0, unit="%"),
         Metric("escaped particles", res.summary["n_escaped"], 0),
-    ], [_save(fig, ctx.figure("hydrostatic"))], _n(res), wall, f"dp = {res.summary['dp']:.4g} m, t_end = {t_end:g} s")
+    ], [_save(fig, ctx.figure(name))], _n(res), wall, f"dp = {res.summary['dp']:.4g} m, t_end = {t_end:g} s")
 
 
 # -- dam break ------------------------------------------------------------------------------------
@@ -386,7 +397,8 @@ def convergence(ctx: Context) -> Outcome:
 
 
 CASES = {
-    "hydrostatic": hydrostatic, "dam-break": dam_break, "drop-splash": drop_splash, "poiseuille": poiseuille_flow,
+    "hydrostatic": hydrostatic, "hydrostatic-3d": hydrostatic_3d, "dam-break": dam_break, "drop-splash": drop_splash,
+    "poiseuille": poiseuille_flow,
     "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
     "convergence": convergence,
 }

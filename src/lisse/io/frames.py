@@ -1,0 +1,83 @@
+"""The frame formats a run can write (the case's `frame_format`), behind one registry.
+
+Each format writes one frame file (`write`: returns its index entry), rewrites its index of the
+frames so far (`write_index`), reads its index and frames back (`read_index`, `read_frame`), and
+names its files (`owns`: what `lisse run` may clear from an old run folder).
+
+  xdmf   particles.xdmf + particles_NNNN.h5: compressed HDF5, fields in the precision asked for
+         (io/xdmf.py); the default.
+  vtu    particles.pvd + particles_NNNN.vtu: VTK XML, base64, uncompressed (io/vtk.py); as
+         written before the xdmf frames, for tools that read only VTK's own formats.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import vtk, xdmf
+
+
+class XdmfFrames:
+    name = "xdmf"
+    index = "particles.xdmf"
+    suffix = ".h5"
+
+    def __init__(self, level: int = 1):
+        self.level = level
+
+    def write(self, out: Path, k: int, t: float, points, data) -> dict:
+        file = f"particles_{k:04d}{self.suffix}"
+        meta = xdmf.write_frame(out / file, points, data, self.level)
+        return {"t": float(t), "file": file, **meta}
+
+    def write_index(self, out: Path, entries: list[dict]) -> None:
+        xdmf.write_index(out / self.index, entries)
+
+    @staticmethod
+    def read_index(path: Path):
+        return xdmf.read_index(path)
+
+    @staticmethod
+    def read_frame(path: Path):
+        return xdmf.read_frame(path)
+
+
+class VtuFrames:
+    name = "vtu"
+    index = "particles.pvd"
+    suffix = ".vtu"
+
+    def __init__(self, level: int = 0):
+        pass
+
+    def write(self, out: Path, k: int, t: float, points, data) -> dict:
+        file = f"particles_{k:04d}{self.suffix}"
+        vtk.write_vtu(out / file, points, data)
+        return {"t": float(t), "file": file}
+
+    def write_index(self, out: Path, entries: list[dict]) -> None:
+        vtk.write_pvd(out / self.index, [(e["t"], e["file"]) for e in entries])
+
+    @staticmethod
+    def read_index(path: Path):
+        return vtk.read_pvd(path)
+
+    @staticmethod
+    def read_frame(path: Path):
+        return vtk.read_vtu(path)
+
+
+FRAME_FORMATS = {f.name: f for f in (XdmfFrames, VtuFrames)}
+
+
+def owns(name: str) -> bool:
+    """True for the file names the frame formats write (an index or a frame file)."""
+    return any(name == f.index or (name.startswith("particles_") and name.endswith(f.suffix))
+               for f in FRAME_FORMATS.values())
+
+
+def find_index(folder: Path):
+    """(format class, index path) of the frames in a run folder, or (None, None)."""
+    for f in FRAME_FORMATS.values():
+        if (folder / f.index).is_file():
+            return f, folder / f.index
+    return None, None
