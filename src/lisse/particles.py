@@ -76,17 +76,30 @@ class ParticleSet:
         return self.fields["kind"] == FLUID
 
     def reorder(self, order: np.ndarray) -> None:
-        """Permute every field by `order` (new k-th particle = old order[k]) into spare buffers."""
+        """Permute every field by `order` (new k-th particle = old order[k]).
+
+        One spare buffer per kind of array (shape and type), not per field: each field is
+        gathered into the spare of its kind, and its old buffer becomes that spare for the next
+        field of the kind. The buffers rotate among the fields; a field never gets back the
+        buffer it had, so holding an array across a sort still tells that it was sorted. In 3D
+        WCSPH this keeps 41 bytes a particle spare instead of a copy of every field (185).
+        Two names for one array stay one array."""
+        done: dict[int, np.ndarray] = {}
         for name, a in self.fields.items():
-            b = self._spare.get(name)
-            if b is None or b.shape != a.shape:
+            if id(a) in done:
+                self.fields[name] = done[id(a)]
+                continue
+            key = (a.shape, a.dtype.str)
+            b = self._spare.pop(key, None)
+            if b is None:
                 b = np.empty_like(a)
             if a.ndim == 1:
                 _gather_1d(a, order, b)
             else:
                 _gather_2d(a, order, b)
             self.fields[name] = b
-            self._spare[name] = a
+            self._spare[key] = a
+            done[id(a)] = b
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep only the particles where `mask` is true (used to take out escaped particles)."""

@@ -39,6 +39,35 @@ def test_lists_all_pairs_within_reach_but_wall_wall(dim, n):
 
 
 
+@pytest.mark.parametrize("dim,n", [(2, 700), (3, 900)])
+def test_rows_have_room_for_their_pairs_only_and_longer_rows_fill_again(dim, n):
+    """Each build gives a row room for ROOM x the last build's longest row + ROOM_EXTRA (not
+    every candidate); a row that turns out longer (rows made denser between builds) is counted,
+    and the list is filled again with room for it: the pairs stay exactly the all-pairs set."""
+    from lisse.neighbours.verlet_list import ROOM, ROOM_EXTRA
+
+    rng = np.random.default_rng(5 + dim)
+    x3 = np.zeros((n, 3))
+    x3[:, :dim] = rng.random((n, dim))
+    kind = np.zeros(n, dtype=np.int8)
+    radius = 0.1 if dim == 2 else 0.15
+    vl, xs, order, pairs = listed(x3, kind, radius, dim)
+    assert vl.longest > ROOM_EXTRA + 2
+    assert vl.builds == 1 and vl.overflows == 0 and vl.longest == vl.counts.max()
+    assert np.all(np.diff(vl.offs) == vl.counts)  # the first build: each row its own count
+    cl = CellList(Grid.covering(np.zeros(dim), np.ones(dim), vl.reach, dim))
+    cl.build(xs)
+    vl.build(xs, kind, cl)  # again, with room from the first build's longest row
+    room = np.diff(vl.offs)
+    assert vl.overflows == 0 and room.max() <= int(ROOM * vl.longest) + ROOM_EXTRA
+    assert vl.nbrs.shape[0] <= 1.1 * room.sum() + 1
+    assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
+    vl.longest = 1  # as if the last build had only short rows: rows longer than 9 overflow
+    vl.build(xs, kind, cl)
+    assert vl.overflows == 1 and np.all(np.diff(vl.offs) == vl.counts)
+    assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
+
+
 @pytest.mark.parametrize("dim,n", [(1, 300), (2, 3000), (3, 2000)])
 def test_blocks_share_the_pairs_evenly_and_spill_no_further_than_said(dim, n):
     rng = np.random.default_rng(11 + dim)

@@ -72,16 +72,19 @@ def _candidates(cells, start, nx, ny, dim, reach, cap):
 
 @njit(cache=True, parallel=True, fastmath=True)
 def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahead):
-    """Row i is nbrs[offs[i]:offs[i] + counts[i]], its neighbours j > i in increasing order;
-    offs leaves room for every candidate, so the fill writes every candidate into the next free
-    slot and keeps it by moving on or not, without a branch (about half the candidates are
-    rejected, at random). ahead[i]: the last j listed minus i (0 for an empty row)."""
+    """Row i is nbrs[offs[i]:offs[i] + counts[i]], its neighbours j > i in increasing order.
+    The fill writes every candidate into the next free slot and keeps it by moving on or not,
+    without a branch on the distance (about half the candidates are rejected, at random); a row
+    holds at most offs[i + 1] - offs[i] entries, and counts[i] is its number of neighbours
+    even where that is more (the caller then builds again with room for every row).
+    ahead[i]: the last j listed minus i (0 for an empty row)."""
     ry, rz = offsets(dim, reach)
     for i in prange(x.shape[0]):
         fluid_i = kind[i] == 0
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         c = cells[i]
         k = offs[i]
+        end = offs[i + 1]
         for dz in range(0, rz + 1):
             for dy in range(-ry if dz > 0 else 0, ry + 1):
                 j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
@@ -89,10 +92,20 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahe
                     a = xi0 - x[j, 0]
                     b = xi1 - x[j, 1]
                     e = xi2 - x[j, 2]
-                    nbrs[k] = j
+                    if k < end:
+                        nbrs[k] = j
                     k += (a * a + b * b + e * e < r2) & (fluid_i | (kind[j] == 0))
         counts[i] = k - offs[i]
-        ahead[i] = nbrs[k - 1] - i if k > offs[i] else 0
+        kept = min(k, end)
+        ahead[i] = nbrs[kept - 1] - i if kept > offs[i] else 0
+
+
+@njit(cache=True, parallel=True)
+def _row_room(cap, limit, room):
+    """room[i] = min(cap[i], limit): the candidates, but never more than `limit` (a row longer
+    than that is seen by its count, and the list is filled again)."""
+    for i in prange(cap.shape[0]):
+        room[i] = min(cap[i], limit)
 
 
 @njit(cache=True, parallel=True)
@@ -132,13 +145,17 @@ def _cut_blocks(counts, ahead, bounds, spill):
 
 
 MAX_BYTES = 512 * 2**20  # a larger list is not kept: the loops use cell rows instead
+ROOM = 1.25  # room of a row: this times the longest row of the last build, plus ROOM_EXTRA
+ROOM_EXTRA = 8
 
 
 def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -> float:
-    """About how many bytes the list of n particles on a lattice of spacing dp takes: each row
-    has room for the particles of half the 5^dim cells of side (1 + skin) radius / 2 around it
-    (those after it), with 20 % to grow."""
-    return 0.5 * 1.2 * 4 * n * (2.5 * (1 + skin) * radius / dp) ** dim
+    """About how many bytes the list of n particles on a lattice of spacing dp takes: rows with
+    room for ROOM x (the pairs ahead of a particle within (1 + skin) radius: half the lattice
+    points of that ball or disc) + ROOM_EXTRA, int32, 10 % more allocated."""
+    r = (1 + skin) * radius / dp
+    ball = {1: 2 * r, 2: np.pi * r * r, 3: 4 / 3 * np.pi * r**3}[dim]
+    return 1.1 * 4 * n * (ROOM * 0.5 * ball + ROOM_EXTRA)
 
 
 def block_count() -> int:
@@ -157,6 +174,8 @@ class VerletList:
         self.offs = np.zeros(1, dtype=np.int64)
         self.nbrs = np.zeros(0, dtype=np.int32)
         self.builds = 0
+        self.longest = 0  # the longest row of the last build (its room for the next)
+        self.overflows = 0  # builds that found a row longer than its room and filled again
         self._built_on = None  # the build positions the list was made from
         self.counts = np.zeros(0, dtype=np.int64)
         self.bounds = np.zeros(2, dtype=np.int64)
@@ -171,22 +190,44 @@ class VerletList:
         """List the pairs closer than `reach` of the positions x (sorted, with cl built on them).
         x is the array of build positions that `holds` is later asked about; the list holds
         for that array only, so particle fields replaced wholesale (a restored checkpoint)
-        force a new build."""
+        force a new build.
+
+        A row has room for min(candidates, ROOM x the longest row of the last build + ROOM_EXTRA)
+        pairs; the first build, and any build where a row turns out longer, fills again with room
+        for each row's own count."""
         n = x.shape[0]
         cells, start, nx, ny, dim, reach = cl.args
         cap = np.empty(n, dtype=np.int64)
         _candidates(cells, start, nx, ny, dim, reach, cap)
-        offs = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(cap, out=offs[1:])
-        if self.nbrs.shape[0] < offs[-1]:
-            self.nbrs = np.empty(int(1.2 * offs[-1]), dtype=np.int32)  # room to grow without reallocating
         counts = np.empty(n, dtype=np.int64)
         ahead = np.empty(n, dtype=np.int64)
-        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts, ahead)
+        offs = np.zeros(n + 1, dtype=np.int64)
+        if self.longest > 0:
+            room = np.empty(n, dtype=np.int64)
+            _row_room(cap, int(ROOM * self.longest) + ROOM_EXTRA, room)
+            np.cumsum(room, out=offs[1:])
+            self._fill_into(x, kind, cl, offs, counts, ahead)
+            if np.any(counts > room):
+                self.overflows += 1
+                self.longest = 0
+        if self.longest == 0:  # room for each row's own count
+            if n and not self.builds:
+                _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, np.zeros(n + 1, dtype=np.int64),
+                      np.empty(1, dtype=np.int32), counts, ahead)  # counts only: every row has no room
+            np.cumsum(counts, out=offs[1:])
+            self._fill_into(x, kind, cl, offs, counts, ahead)
+        self.longest = int(counts.max()) if n else 0
         self.offs, self.counts = offs, counts
         self._blocks(counts, ahead)
         self._built_on = x
         self.builds += 1
+
+    def _fill_into(self, x, kind, cl, offs, counts, ahead) -> None:
+        cells, start, nx, ny, dim, reach = cl.args
+        need = int(offs[-1])
+        if self.nbrs.shape[0] < need or self.nbrs.shape[0] > 2 * need + 1024:
+            self.nbrs = np.empty(int(1.1 * need) + 1, dtype=np.int32)  # room to grow without reallocating
+        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts, ahead)
 
     def _blocks(self, counts: np.ndarray, ahead: np.ndarray) -> None:
         """Cut the rows into blocks of consecutive particles holding about the same number of

@@ -357,6 +357,78 @@ def sloshing(ctx: Context) -> Outcome:
         "gave 31 % at dp = 0.02 m against 43 % with dynamic walls, docs/results.md).")
 
 
+# -- 3D dam break with an obstacle (SPHERIC Test 2) ------------------------------------------------
+SPHERIC2 = "SPHERIC_Test2_Kleefsman2005_3D_dam_break_obstacle.csv"
+SPHERIC2_GAUGES = (("H1", "h_x0.496_m"), ("H2", "h_x0.992_m"), ("H3", "h_x1.488_m"), ("H4", "h_x2.638_m"))
+
+
+def first_above(t: np.ndarray, p: np.ndarray, level: float) -> float:
+    """The first time p exceeds level (nan if never)."""
+    above = np.flatnonzero(p > level)
+    return float(t[above[0]]) if above.size else math.nan
+
+
+def dam_break_3d(ctx: Context) -> Outcome:
+    """SPHERIC Test 2 against the experiment: first arrival at P1 (p > 1 kPa), mean pressures at
+    P1-P4 over t in [0.45, 1] s, water-height RMS errors at the four gauges (a dry gauge reads 0),
+    escapes and wall crossings; the P1 peak reported beside the measured one. Quick: dp = 0.05 m
+    (11 particles over the column's height) to t = 0.6 s, the first impact: at that resolution the
+    front reaches the box 0.08 s late (docs/results.md), so the arrival and the heights behind the
+    front are reported, not judged; judged are an impact at P1 within the run, the height inside
+    the column (H4), no escapes and no wall crossings. The mean pressures need t = 1 s."""
+    kw = dict(dp=0.05, t_end=0.6) if ctx.quick else {}
+    res, run, wall = ctx.simulate("dam-break-3d", frames=10, **kw)
+    ref = load_reference(SPHERIC2)
+    t, tr = run.probes["t"], ref["t_s"]
+    t_end = res.summary["t_end"]
+    arrival, arrival_ref = first_above(t, run.probes["P1"], 1000.0), first_above(tr, ref["P1_Pa"], 1000.0)
+    judged = not ctx.quick
+    metrics = [Metric(f"first impact at P1 (p > 1 kPa) - measured {arrival_ref:.3f} s", abs(arrival - arrival_ref),
+                      0.02 if judged else None, unit="s")]
+    if not judged:
+        metrics.append(Metric("first impact at P1 (p > 1 kPa), within the run", arrival, t_end, unit="s"))
+    window = (0.45, 1.0)
+    if t_end >= window[1]:
+        for k in range(1, 5):
+            m, mr = (t >= window[0]) & (t <= window[1]), (tr >= window[0]) & (tr <= window[1])
+            sim, exp = float(run.probes[f"P{k}"][m].mean()), float(ref[f"P{k}_Pa"][mr].mean())
+            metrics.append(Metric(f"P{k}: mean pressure over t in [0.45, 1] s, error against the measured "
+                                  f"{exp:.0f} Pa", abs(sim / exp - 1) * 100, 20.0, unit="%"))
+    inside = tr <= t_end
+    for name, col in SPHERIC2_GAUGES:
+        h = np.nan_to_num(np.interp(tr[inside], t, run.probes[name]), nan=0.0)
+        rms = float(np.sqrt(np.mean((h - ref[col][inside]) ** 2)))
+        metrics.append(Metric(f"{name} (x = {col[3:-2]} m): water height RMS error, t <= {t_end:g} s", rms,
+                              0.03 if judged or name == "H4" else None, unit="m"))
+    peak = float(np.nanmax(run.probes["P1"]))
+    metrics += [Metric(f"P1 peak (measured {np.nanmax(ref['P1_Pa']) / 1e3:.1f} kPa; an impact peak scatters: "
+                       "reported, not judged)", peak / 1e3, None, unit="kPa"),
+                Metric("escaped particles", res.summary["n_escaped"], 0),
+                Metric("wall crossings", res.summary["n_wall_crossings"], 0)]
+    plt = figure_module()
+    fig, axes = plt.subplots(3, 4, figsize=(14, 8), sharex=True)
+    for k in range(8):
+        ax = axes.flat[k]
+        ax.plot(tr, ref[f"P{k + 1}_Pa"] / 1e3, "k", lw=0.6, label="experiment")
+        ax.plot(t, run.probes[f"P{k + 1}"] / 1e3, "C0", lw=0.8, label="lisse")
+        ax.set_title(f"P{k + 1} [kPa]", fontsize=9)
+    for k, (name, col) in enumerate(SPHERIC2_GAUGES):
+        ax = axes.flat[8 + k]
+        ax.plot(tr, ref[col], "k", lw=0.6, label="experiment")
+        ax.plot(t, np.nan_to_num(run.probes[name], nan=0.0), "C0", lw=0.8, label="lisse")
+        ax.set_title(f"{name}: height at x = {col[3:-2]} m [m]", fontsize=9)
+        ax.set_xlabel("t [s]")
+    axes.flat[0].legend(fontsize=8)
+    for ax in axes.flat:
+        ax.set_xlim(0, max(t_end, 0.6))
+    fig.suptitle(f"3D dam break with an obstacle (SPHERIC Test 2), dp = {res.summary['dp']:g} m")
+    return Outcome("dam-break-3d", metrics, [_save(fig, ctx.figure("dam-break-3d"))], _n(res), wall,
+                   f"dp = {res.summary['dp']:g} m, t_end = {t_end:g} s",
+                   "Experiment: Kleefsman et al. (2005), the SPHERIC Test 2 records. Gauges read as flush-mounted "
+                   "gauges (the load on the wall particles behind a window of 4h); water heights are the highest "
+                   "fluid point within dp of the gauge line.")
+
+
 # -- convergence studies -----------------------------------------------------------------------------
 def convergence(ctx: Context) -> Outcome:
     """The hydrostatic floor pressure and the dam-break front against dp, three resolutions each."""
@@ -397,8 +469,7 @@ def convergence(ctx: Context) -> Outcome:
 
 
 CASES = {
-    "hydrostatic": hydrostatic, "hydrostatic-3d": hydrostatic_3d, "dam-break": dam_break, "drop-splash": drop_splash,
-    "poiseuille": poiseuille_flow,
-    "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
+    "hydrostatic": hydrostatic, "hydrostatic-3d": hydrostatic_3d, "dam-break": dam_break, "dam-break-3d": dam_break_3d,
+    "drop-splash": drop_splash, "poiseuille": poiseuille_flow, "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
     "convergence": convergence,
 }
