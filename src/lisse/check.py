@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .memory import FIXED, run_bytes
 from .neighbours import neighbour_lists
 from .geometry import Tank
 from .kernels import get_kernel
@@ -108,8 +109,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
 
     # cost
     steps = math.ceil(case.t_end / dt)
-    mem = sum(a.nbytes for a in ps.fields.values()) * 2 + ps.n * 8 * 12 + system.cell_list.start.nbytes
-    r.numbers.update(dt=dt, steps=steps, memory_bytes=mem)
+    r.numbers.update(dt=dt, steps=steps)
     r.lines.append(f"time step about {dt:.3g} s -> about {steps} steps for t_end = {case.t_end:g} s")
     if time_it and ps.n:
         system.scheme.rates(ps, system.cell_list)  # compile / load from cache
@@ -121,7 +121,11 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
         est = us * 1e-6 * ps.n * steps
         r.numbers.update(us_per_particle_step=us, run_s=est)
         r.lines.append(f"measured here: {us:.3g} us per particle-step -> about {_duration(est)} of run time")
-    r.lines.append(f"memory for the particle data: about {mem / 2**20:.0f} MiB (plus about 150 MiB for Python and Numba)")
+    mem = run_bytes(system)  # after the timing: with the scheme's work arrays and the neighbour list
+    r.numbers.update(memory_bytes=mem + FIXED)
+    r.lines.append(f"memory: about {(mem + FIXED) / 2**20:.0f} MiB at its largest ({mem / max(ps.n, 1):.0f} bytes a "
+                   f"particle{'' if time_it else ' without the work arrays'}, and {FIXED / 2**20:.0f} MiB for Python "
+                   "and the compiled loops)")
     return r
 
 

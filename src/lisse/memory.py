@@ -1,0 +1,64 @@
+"""What a run holds in memory: the arrays reachable from a System, counted once each.
+
+`lisse check` uses it after its timing steps, when the scheme's work arrays, the neighbour list
+and the cell list exist, to estimate a run's memory: the arrays held, plus a copy of the
+particle fields (the good state saved every 50 steps for a blow-up report) and the spare buffers
+a sort needs (one per kind of array, particles.py) if none was made yet, plus TRANSIENT bytes a
+particle for the temporaries of a step (probes, list builds) and FIXED bytes for Python, NumPy,
+h5py and the loaded compiled loops.
+
+TRANSIENT and FIXED were fitted to the peak resident memory of the first steps of `dam-break-3d`
+(WCSPH, 2 threads) at 66 k and 337 k particles (231 and 536 MiB; the estimate 238 and 523), and
+checked at 21.6 k and 177 k (measured 183 and 375 MiB, estimated 192 and 352: within 6 %).
+Units: bytes.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+TRANSIENT = 150  # bytes a particle of temporaries, at a step's largest
+FIXED = 170 * 2**20  # Python, NumPy, h5py and the compiled loops (3D WCSPH loaded)
+
+
+def held_arrays(root, depth: int = 6) -> dict[int, np.ndarray]:
+    """{id of the memory: array} of every NumPy array reachable from `root` through attributes,
+    dicts, lists and tuples (views counted by the array they view)."""
+    seen_objects: set[int] = set()
+    found: dict[int, np.ndarray] = {}
+
+    def walk(obj, left):
+        if id(obj) in seen_objects or left < 0:
+            return
+        seen_objects.add(id(obj))
+        if isinstance(obj, np.ndarray):
+            base = obj
+            while isinstance(base.base, np.ndarray):
+                base = base.base
+            found[id(base)] = base
+            return
+        if isinstance(obj, dict):
+            items = obj.values()
+        elif isinstance(obj, (list, tuple)):
+            items = obj
+        elif hasattr(obj, "__dict__") and not isinstance(obj, type):
+            items = vars(obj).values()
+        else:
+            return
+        for v in items:
+            walk(v, left - 1)
+
+    walk(root, depth)
+    return found
+
+
+def run_bytes(system) -> int:
+    """About how many bytes of arrays a run of `system` holds at its largest, FIXED apart (see
+    the module docstring)."""
+    held = sum(a.nbytes for a in held_arrays(system).values())
+    ps = system.particles
+    fields = 0 if getattr(system.backend, "_good", None) else sum(a.nbytes for a in ps.fields.values())
+    spare = 0
+    if not ps._spare:
+        kinds = {(a.shape, a.dtype.str): a.nbytes for a in ps.fields.values()}
+        spare = sum(kinds.values())
+    return int(held + fields + spare + TRANSIENT * ps.n)
