@@ -54,6 +54,12 @@ def _parser() -> argparse.ArgumentParser:
                            help="pressure, speed, density, temperature or energy")
         if name == "plot":
             q.add_argument("--time", type=float, default=None, help="the frame nearest this time [s] (default: last)")
+        if name != "probes":
+            g = q.add_mutually_exclusive_group()
+            g.add_argument("--slice", metavar="AXIS[=POSITION]",
+                           help="3D runs: the particles in a slice across AXIS, e.g. y=0.5 (default: y through the "
+                                "middle of the fluid)")
+            g.add_argument("--projection", metavar="AXIS", help="3D runs: every fluid particle seen along AXIS")
 
     c = sub.add_parser("cases", help="list the built-in cases")
     c.add_argument("--show", metavar="NAME", help="print the case's TOML, to copy and edit")
@@ -120,6 +126,7 @@ def _run(args) -> int:
 def _picture(args) -> int:
     from .io import load_run
     from .viz import animate_run, plot_frame, plot_probes
+    from .viz.snapshot import View
 
     try:
         run = load_run(args.run)
@@ -127,11 +134,12 @@ def _picture(args) -> int:
         raise CaseError(f"run: {e}") from None
     folder = Path(args.run)
     try:
+        view = View.parse(args.slice, args.projection) if args.command != "probes" else None
         if args.command == "plot":
             t = "last" if args.time is None else f"t{args.time:g}"
-            out = plot_frame(run, args.out or folder / f"{args.field}_{t}.png", args.field, args.time)
+            out = plot_frame(run, args.out or folder / f"{args.field}_{t}.png", args.field, args.time, view=view)
         elif args.command == "animate":
-            out = animate_run(run, args.out or folder / f"{args.field}.gif", args.field)
+            out = animate_run(run, args.out or folder / f"{args.field}.gif", args.field, view=view)
         else:
             out = plot_probes(run, args.out or folder / "probes.png")
     except ValueError as e:

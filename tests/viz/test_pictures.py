@@ -56,3 +56,28 @@ def test_bad_field_and_folder_give_one_line(run_dir, tmp_path):
     assert r.returncode == 2 and "temperature" in r.stderr and "Traceback" not in r.stderr
     r = lisse_cli("plot", str(tmp_path / "nothing"))
     assert r.returncode == 2 and "not a lisse run folder" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_3d_runs_are_shown_as_a_slice_or_a_projection(tmp_path, assert_picture):
+    """A 3D frame is drawn as a slice (default: across y through the middle of the fluid, with the
+    walls it cuts: the obstacle in section) or a projection; the slice holds about one layer."""
+    from lisse.viz.snapshot import View
+
+    out = tmp_path / "db3"
+    lisse.Simulation(lisse.builtin_case("dam-break-3d", dp=0.08, t_end=0.01, frames=1)).run(out)
+    run = lisse.load_run(out)
+    f = run.frame(-1)
+    dp = run.summary["dp"]
+    sel, note = View().select(f["x"], f["kind"] == 0, dp)
+    ys = f["x"][sel, 1]
+    assert "slice y" in note and np.ptp(ys) <= 1.5 * dp
+    assert np.any((f["kind"][sel] == 1) & (f["x"][sel, 0] > 0.66) & (f["x"][sel, 0] < 0.83))  # the box, cut
+    proj, _ = View("projection", axis=1).select(f["x"], f["kind"] == 0, dp)
+    assert len(proj) == len(f["x"]) and np.all(np.diff(f["x"][proj, 1]) <= 0)  # far side first
+    for extra in ((), ("--slice", "z=0.1"), ("--projection", "x")):
+        r = lisse_cli("plot", str(out), "--field", "pressure", "--out", str(tmp_path / f"p{len(extra)}{extra[:1]}.png"),
+                      *extra)
+        assert r.returncode == 0, r.stderr
+        assert_picture(r.stdout.strip(), min_colours=5)
+    r = lisse_cli("plot", str(out), "--slice", "w=1")
+    assert r.returncode == 2 and "--slice" in r.stderr and "x, y or z" in r.stderr and "Traceback" not in r.stderr

@@ -10,14 +10,20 @@ import numpy as np
 from .snapshot import draw_frame, field_values, figure_module
 
 
-def animate_run(run, out, field: str = "speed", fps: int = 10, dpi: int = 80) -> Path:
+def animate_run(run, out, field: str = "speed", fps: int = 10, dpi: int = 80, view=None) -> Path:
+    """Write the animation; a 3D run as `view` shows it (snapshot.View). Frames are read one at
+    a time, twice (the colour scale first), so a run of millions of particles fits in memory."""
     plt = figure_module()
     from matplotlib.animation import FFMpegWriter, PillowWriter
 
     out = Path(out)
-    frames = [run.frame(k) for k in range(len(run.times))]
-    vals = np.concatenate([field_values(f, field)[f["kind"] == 0] for f in frames])
-    limits = (float(vals.min()), float(vals.max()))
+    lo, hi = np.inf, -np.inf
+    for k in range(len(run.times)):
+        f = run.frame(k)
+        v = field_values(f, field)[f["kind"] == 0]
+        if v.size:
+            lo, hi = min(lo, float(v.min())), max(hi, float(v.max()))
+    limits = (lo, hi) if lo <= hi else (0.0, 1.0)
     dim = int(run.summary.get("dim", 2))
     fig, ax = plt.subplots(figsize=(8, 5))
     if out.suffix.lower() == ".mp4":
@@ -29,12 +35,10 @@ def animate_run(run, out, field: str = "speed", fps: int = 10, dpi: int = 80) ->
     tmp = out.with_name(f".{out.stem}.part{out.suffix}")  # the writers pick the format by the suffix
     try:
         with writer.saving(fig, str(tmp), dpi):
-            for k, f in enumerate(frames):
+            for k in range(len(run.times)):
+                f = run.frame(k)
                 ax.clear()
-                if k == 0:
-                    draw_frame(ax, f, field, dim, limits=limits, colorbar=True)
-                else:
-                    draw_frame(ax, f, field, dim, limits=limits, colorbar=False)
+                draw_frame(ax, f, field, dim, limits=limits, colorbar=k == 0, view=view, dp=run.summary.get("dp"))
                 if dim == 1:
                     ax.set_ylim(*limits)
                 writer.grab_frame()
