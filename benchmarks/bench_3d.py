@@ -1,0 +1,83 @@
+"""The 3D dam break (dam-break-3d, WCSPH) at a chosen number of particles: microseconds per
+particle-step, peak memory, bytes per particle, the time to write one frame.
+
+Each size and thread count runs in a fresh process: the case at the dp that gives about N
+particles (all particles counted; dp = 0.02 m gives 176,786), `--warm` steps to compile and
+settle, then `--steps` timed steps; peak resident memory minus what the process held before the
+case was built; one frame written in the default format (xdmf, deflate level 1).
+
+    python benchmarks/bench_3d.py [--sizes 1e5 1e6 4e6] [--threads 1 2] [--steps 20]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+CHILD = r"""
+import json, resource, sys, tempfile, time
+from pathlib import Path
+import numba
+import lisse
+from lisse.io.frames import FRAME_FORMATS
+from lisse.simulation import Simulation
+n_target, threads, warm, steps = float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+numba.set_num_threads(threads)
+rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+dp = 0.02 * (176786 / n_target) ** (1 / 3)
+t0 = time.perf_counter()
+sim = Simulation(lisse.builtin_case("dam-break-3d", dp=dp, t_end=10.0))
+setup = time.perf_counter() - t0
+s = sim.system
+sch = s.scheme
+t, k = 0.0, 0
+t0 = time.perf_counter()
+while k < warm:
+    s.begin_step(); dt = sch.step(s, t, 1.0); s.end_step(dt); t += dt; k += 1
+first = time.perf_counter() - t0
+t0 = time.perf_counter()
+for _ in range(steps):
+    s.begin_step(); dt = sch.step(s, t, 1.0); s.end_step(dt); t += dt
+loop = time.perf_counter() - t0
+n = s.particles.n
+ps = s.particles
+order = ps.by_id()
+with tempfile.TemporaryDirectory() as d:
+    t0 = time.perf_counter()
+    FRAME_FORMATS["xdmf"](1).write(Path(d), 0, t, ps.x[order], {"velocity": ps.v[order].astype("f4"),
+                                   "density": ps.rho[order].astype("f4"), "kind": ps.kind[order].astype("u1")})
+    frame = time.perf_counter() - t0
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(json.dumps({"n": n, "dp": dp, "threads": threads, "setup_s": setup, "warm_s": first,
+                  "us_per_particle_step": loop / steps / n * 1e6, "peak_mib": peak / 2**20,
+                  "bytes_per_particle": (peak - rss0) / n, "frame_s": frame}))
+"""
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", nargs="+", type=float, default=[1e5, 1e6, 4e6])
+    ap.add_argument("--threads", nargs="+", type=int, default=[1, 2])
+    ap.add_argument("--warm", type=int, default=5)
+    ap.add_argument("--steps", type=int, default=20)
+    a = ap.parse_args()
+    print(f"host: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+    print(f"{'particles':>10} {'threads':>7} {'us/p-step':>9} {'peak MiB':>9} {'B/particle':>10} {'frame s':>7} "
+          f"{'set-up s':>8} {'warm-up s':>9}")
+    for n in a.sizes:
+        for th in a.threads:
+            r = subprocess.run([sys.executable, "-c", CHILD, str(n), str(th), str(a.warm), str(a.steps)],
+                               capture_output=True, text=True, check=False)
+            if r.returncode != 0:
+                print(f"{int(n):>10} {th:>7} failed: {r.stderr.strip().splitlines()[-1:]}")
+                continue
+            d = json.loads(r.stdout.strip().splitlines()[-1])
+            print(f"{d['n']:>10} {th:>7} {d['us_per_particle_step']:>9.3f} {d['peak_mib']:>9.0f} "
+                  f"{d['bytes_per_particle']:>10.0f} {d['frame_s']:>7.2f} {d['setup_s']:>8.1f} {d['warm_s']:>9.1f}",
+                  flush=True)
+
+
+if __name__ == "__main__":
+    main()
