@@ -7,10 +7,9 @@ import lisse
 from lisse.geometry import Box, Tank
 from lisse.probes import SurfaceElevation, WallPressure
 
-# gauges 2 dp wide (0.04 m, the sensors' spacing, at dp = 0.02 m): P1 and P4 sit 0.02 m from the face's edges
-front = [WallPressure(f"P{k + 1}", at=(0.8245, 0.471, z), normal=(1.0, 0.0, 0.0), width_h=4 / 3)  # the box's face
+front = [WallPressure(f"P{k + 1}", at=(0.8245, 0.471, z), normal=(1.0, 0.0, 0.0))  # the box's face
          for k, z in enumerate((0.021, 0.061, 0.101, 0.141))]
-top = [WallPressure(f"P{k + 5}", at=(x, 0.471, 0.161), normal=(0.0, 0.0, 1.0), width_h=4 / 3)  # the box's top
+top = [WallPressure(f"P{k + 5}", at=(x, 0.471, 0.161), normal=(0.0, 0.0, 1.0))  # the box's top
        for k, x in enumerate((0.8035, 0.7635, 0.7235, 0.6835))]
 gauges = [SurfaceElevation(f"H{k + 1}", at=(x, 0.5)) for k, x in enumerate((0.496, 0.992, 1.488, 2.638))]
 

@@ -44,7 +44,6 @@ class WallPressure(Probe):
     at: tuple  # a point on the wall surface [m]
     normal: tuple  # unit normal of the wall, pointing into the fluid
     width: float | None = None  # gauge face width [m]; default 4 h
-    width_h: float | None = None  # or the width in smoothing lengths (it then follows dp)
     unit: str = "Pa"
 
     def sample(self, system) -> float:
@@ -54,7 +53,7 @@ class WallPressure(Probe):
         n /= np.linalg.norm(n)
         x0 = np.zeros(3)
         x0[:dim] = self.at[:dim]
-        width = self.width or (self.width_h or 4.0) * system.case.h
+        width = self.width or 4.0 * system.case.h
         view = system.wall_view()  # the particles, and the fluid's images where walls are mirrors
         ps = view[0]
         rel = ps.x - x0
