@@ -1,7 +1,30 @@
+import os
+import signal
+
 import numpy as np
 import pytest
 
 import lisse
+from lisse.callbacks import Callback
+
+
+class InterruptAt(Callback):
+    """Sends this process SIGINT once the run passes t_stop, as a user pressing Ctrl-C would."""
+
+    def __init__(self, t_stop):
+        self.t_stop = t_stop
+        self.sent = False
+
+    def after_step(self, sim):
+        if sim.t >= self.t_stop and not self.sent:
+            self.sent = True
+            os.kill(os.getpid(), signal.SIGINT)
+
+
+@pytest.fixture
+def interrupt_at():
+    """The InterruptAt callback class: `callbacks=[interrupt_at(t)]` stops a run as Ctrl-C at t."""
+    return InterruptAt
 
 
 @pytest.fixture(scope="session")

@@ -1,7 +1,6 @@
 """Runs that survive: bit-identical resume, SIGINT/SIGTERM/SIGKILL, blow-up detection, full disk."""
 import errno
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -11,7 +10,6 @@ import numpy as np
 import pytest
 
 import lisse
-from lisse.callbacks import Callback
 from lisse.errors import BlowUp, Interrupted, OutputError
 from lisse.io.checkpoint import read_checkpoint
 from lisse.simulation import Simulation
@@ -41,24 +39,11 @@ def unbroken(tmp_path_factory):
     return out
 
 
-class InterruptAt(Callback):
-    """Sends this process SIGINT once the run passes t_stop, as a user pressing Ctrl-C would."""
-
-    def __init__(self, t_stop):
-        self.t_stop = t_stop
-        self.sent = False
-
-    def after_step(self, sim):
-        if sim.t >= self.t_stop and not self.sent:
-            self.sent = True
-            os.kill(os.getpid(), signal.SIGINT)
-
-
-def test_resume_is_bit_identical(unbroken, tmp_path):
+def test_resume_is_bit_identical(unbroken, tmp_path, interrupt_at):
     out = tmp_path / "run"
     case = lisse.builtin_case("hydrostatic", **SMALL)
     with pytest.raises(Interrupted) as e:
-        Simulation(case).run(out, callbacks=[InterruptAt(0.23)])
+        Simulation(case).run(out, callbacks=[interrupt_at(0.23)])
     assert e.value.exit_code == 128 + signal.SIGINT and "--resume" in str(e.value)
     assert 0.2 < read_checkpoint(out / "checkpoint.h5")[1]["t"] < SMALL["t_end"]
     Simulation(case, threads=1).run(out, resume=True)
@@ -176,12 +161,12 @@ def test_existing_run_folder_is_not_overwritten(tmp_path):
     ("taylor-green", dict(dp=0.05, t_end=0.2, checkpoint_every=0.05), ()),  # periodic, transport velocity
     ("heat-1d", dict(checkpoint_every=1.0), ("T",)),  # conduction
 ])
-def test_resume_is_bit_identical_for_every_scheme(tmp_path, name, overrides, extra):
+def test_resume_is_bit_identical_for_every_scheme(tmp_path, name, overrides, extra, interrupt_at):
     case = lisse.builtin_case(name, **overrides)
     Simulation(case).run(tmp_path / "unbroken")
     out = tmp_path / "broken"
     with pytest.raises(Interrupted):
-        Simulation(case).run(out, callbacks=[InterruptAt(0.55 * case.t_end)])
+        Simulation(case).run(out, callbacks=[interrupt_at(0.55 * case.t_end)])
     Simulation(case, threads=1).run(out, resume=True)
     a, b = final_fields(out), final_fields(tmp_path / "unbroken")
     assert_same_state(a, b)

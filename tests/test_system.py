@@ -1,13 +1,10 @@
 """The system between steps: particles taken out of the domain, and how each one left."""
 import csv
-import os
-import signal
 
 import numpy as np
 import pytest
 
 import lisse
-from lisse.callbacks import Callback
 from lisse.case import FluidBlock, Wall
 from lisse.errors import Interrupted
 from lisse.geometry import Box, Tank
@@ -61,20 +58,7 @@ def test_escape_rows_name_the_face_and_how(tmp_path):
     assert s2.escape_rows()[0][4:] == ("x-", "out of the domain")
 
 
-class InterruptAt(Callback):
-    """Sends this process SIGINT once the run passes t_stop, as a user pressing Ctrl-C would."""
-
-    def __init__(self, t_stop):
-        self.t_stop = t_stop
-        self.sent = False
-
-    def after_step(self, sim):
-        if sim.t >= self.t_stop and not self.sent:
-            self.sent = True
-            os.kill(os.getpid(), signal.SIGINT)
-
-
-def test_escapes_survive_a_resume(tmp_path):
+def test_escapes_survive_a_resume(tmp_path, interrupt_at):
     """The escape records are part of the checkpoint: a run stopped after some particles left and
     resumed lists the same escapes as one that ran through."""
     fast = FluidBlock(Box((0.1, 0.1), (0.4, 0.3)), velocity=(0.0, 40.0), hydrostatic=False)  # out at 0.03 s
@@ -83,7 +67,7 @@ def test_escapes_survive_a_resume(tmp_path):
     full = lisse.Simulation(case).run(tmp_path / "full")
     assert full.summary["n_escaped"] == 2 * 6 * 4
     with pytest.raises(Interrupted):
-        lisse.Simulation(case).run(tmp_path / "part", callbacks=[InterruptAt(0.045)])
+        lisse.Simulation(case).run(tmp_path / "part", callbacks=[interrupt_at(0.045)])
     assert 0 < read_checkpoint(tmp_path / "part" / "checkpoint.h5")[1]["n_escaped"] < full.summary["n_escaped"]
     resumed = lisse.Simulation(case).run(tmp_path / "part", resume=True)
     a = (tmp_path / "full" / "escaped.csv").read_text()

@@ -61,7 +61,7 @@ class FrameWriter(Callback):
     id as int32 while the ids fit."""
 
     def __init__(self, out: Path, frames: int, t_end: float, fmt: str = "xdmf", fields: tuple = (),
-                 precision: str = "double", level: int = 1):
+                 precision: str = "single", level: int = 1):
         self.out = Path(out)
         self.every = Every(t_end / frames)
         self.format = FRAME_FORMATS[fmt](level)

@@ -68,6 +68,19 @@ def test_rows_have_room_for_their_pairs_only_and_longer_rows_fill_again(dim, n):
     assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
 
 
+def test_a_list_without_pairs_builds_again_without_pairs():
+    """Rows that were all empty give no room to go by: the next build counts the rows again."""
+    x3 = np.zeros((50, 3))
+    x3[:, 0] = np.linspace(0.0, 1.0, 50)  # 0.02 apart, the reach 0.011
+    kind = np.zeros(50, dtype=np.int8)
+    vl, xs, _, pairs = listed(x3, kind, 0.01, 1)
+    assert not pairs and vl.longest == 0
+    cl = CellList(Grid.covering(np.zeros(1), np.ones(1), vl.reach, 1))
+    cl.build(xs)
+    vl.build(xs, kind, cl)
+    assert np.all(vl.counts == 0) and vl.offs[-1] == 0
+
+
 @pytest.mark.parametrize("dim,n", [(1, 300), (2, 3000), (3, 2000)])
 def test_blocks_share_the_pairs_evenly_and_spill_no_further_than_said(dim, n):
     rng = np.random.default_rng(11 + dim)

@@ -16,54 +16,50 @@ from pathlib import Path
 from . import vtk, xdmf
 
 
-class XdmfFrames:
+class _Frames:
+    index: str  # the index file's name
+    suffix: str  # the frame files' suffix
+
+    def file(self, k: int) -> str:
+        """The name of frame k's file."""
+        return f"particles_{k:04d}{self.suffix}"
+
+
+class XdmfFrames(_Frames):
     name = "xdmf"
     index = "particles.xdmf"
     suffix = ".h5"
+    read_index = staticmethod(xdmf.read_index)
+    read_frame = staticmethod(xdmf.read_frame)
 
     def __init__(self, level: int = 1):
-        self.level = level
+        self.level = level  # deflate level
 
     def write(self, out: Path, k: int, t: float, points, data) -> dict:
-        file = f"particles_{k:04d}{self.suffix}"
-        meta = xdmf.write_frame(out / file, points, data, self.level)
-        return {"t": float(t), "file": file, **meta}
+        file = self.file(k)
+        return {"t": float(t), "file": file, **xdmf.write_frame(out / file, points, data, self.level)}
 
     def write_index(self, out: Path, entries: list[dict]) -> None:
         xdmf.write_index(out / self.index, entries)
 
-    @staticmethod
-    def read_index(path: Path):
-        return xdmf.read_index(path)
 
-    @staticmethod
-    def read_frame(path: Path):
-        return xdmf.read_frame(path)
-
-
-class VtuFrames:
+class VtuFrames(_Frames):
     name = "vtu"
     index = "particles.pvd"
     suffix = ".vtu"
+    read_index = staticmethod(vtk.read_pvd)
+    read_frame = staticmethod(vtk.read_vtu)
 
     def __init__(self, level: int = 0):
-        pass
+        pass  # VTU frames are not compressed
 
     def write(self, out: Path, k: int, t: float, points, data) -> dict:
-        file = f"particles_{k:04d}{self.suffix}"
+        file = self.file(k)
         vtk.write_vtu(out / file, points, data)
         return {"t": float(t), "file": file}
 
     def write_index(self, out: Path, entries: list[dict]) -> None:
         vtk.write_pvd(out / self.index, [(e["t"], e["file"]) for e in entries])
-
-    @staticmethod
-    def read_index(path: Path):
-        return vtk.read_pvd(path)
-
-    @staticmethod
-    def read_frame(path: Path):
-        return vtk.read_vtu(path)
 
 
 FRAME_FORMATS = {f.name: f for f in (XdmfFrames, VtuFrames)}

@@ -101,14 +101,6 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahe
 
 
 @njit(cache=True, parallel=True)
-def _row_room(cap, limit, room):
-    """room[i] = min(cap[i], limit): the candidates, but never more than `limit` (a row longer
-    than that is seen by its count, and the list is filled again)."""
-    for i in prange(cap.shape[0]):
-        room[i] = min(cap[i], limit)
-
-
-@njit(cache=True, parallel=True)
 def _largest_shift2(x, x0):
     m = 0.0
     for i in prange(x.shape[0]):
@@ -202,16 +194,16 @@ class VerletList:
         counts = np.empty(n, dtype=np.int64)
         ahead = np.empty(n, dtype=np.int64)
         offs = np.zeros(n + 1, dtype=np.int64)
+        counted = fits = False  # counts exact; every row within its room
         if self.longest > 0:
-            room = np.empty(n, dtype=np.int64)
-            _row_room(cap, int(ROOM * self.longest) + ROOM_EXTRA, room)
+            room = np.minimum(cap, int(ROOM * self.longest) + ROOM_EXTRA)
             np.cumsum(room, out=offs[1:])
             self._fill_into(x, kind, cl, offs, counts, ahead)
-            if np.any(counts > room):
-                self.overflows += 1
-                self.longest = 0
-        if self.longest == 0:  # room for each row's own count
-            if n and not self.builds:
+            counted = True
+            fits = not np.any(counts > room)
+            self.overflows += not fits
+        if not fits:  # room for each row's own count
+            if not counted:
                 _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, np.zeros(n + 1, dtype=np.int64),
                       np.empty(1, dtype=np.int32), counts, ahead)  # counts only: every row has no room
             np.cumsum(counts, out=offs[1:])
