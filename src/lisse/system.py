@@ -23,7 +23,7 @@ from .errors import CaseError
 from .geometry import Tank, lattice
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
-from .neighbours.verlet_list import MAX_BYTES as LIST_MAX_BYTES
+from .neighbours.verlet_list import MAX_BYTES_PER_PARTICLE as LIST_MAX_BYTES_PER_PARTICLE
 from .neighbours.verlet_list import VerletList, list_bytes
 from .particles import FLUID, WALL, ParticleSet
 
@@ -76,11 +76,12 @@ class System:
         imaging = [t for t in self.treatments if t.makes_images]
         # A Verlet list for the scheme's loop where it takes one, the set the loops see is the
         # particles themselves (periodic and mirror images are made anew at every evaluation) and
-        # the list fits in memory; its cells reach the list's radius, so they stay valid between
-        # builds (neighbours/verlet_list.py).
+        # the list takes at most LIST_MAX_BYTES_PER_PARTICLE (3D with h = 1.5 dp: about 300 at
+        # most); its cells reach the list's radius, so they stay valid between builds
+        # (neighbours/verlet_list.py).
         self.pairs = None
         if (self.scheme.uses_pair_list and not case.periodic and not imaging
-                and list_bytes(self.particles.n, dim, self.scheme.radius, dp) <= LIST_MAX_BYTES):
+                and list_bytes(1, dim, self.scheme.radius, dp) <= LIST_MAX_BYTES_PER_PARTICLE):
             self.pairs = VerletList(self.scheme.radius)
             self.particles.add_field("x_list", self.particles.x.copy())  # positions at the list's build
         grid = Grid.covering(lo, hi, self.pairs.reach if self.pairs is not None else self.scheme.radius, dim)

@@ -40,31 +40,34 @@ def test_lists_all_pairs_within_reach_but_wall_wall(dim, n):
 
 
 @pytest.mark.parametrize("dim,n", [(2, 700), (3, 900)])
-def test_rows_have_room_for_their_pairs_only_and_longer_rows_fill_again(dim, n):
-    """Each build gives a row room for ROOM x the last build's longest row + ROOM_EXTRA (not
-    every candidate); a row that turns out longer (rows made denser between builds) is counted,
-    and the list is filled again with room for it: the pairs stay exactly the all-pairs set."""
-    from lisse.neighbours.verlet_list import ROOM, ROOM_EXTRA
+def test_rows_lie_end_to_end_and_chunks_with_longer_rows_fill_again(dim, n, monkeypatch):
+    """The list holds its pairs and nothing else (rows end to end, at most GROW x the pairs
+    allocated), built a chunk at a time; a chunk with a row longer than its scratch room
+    (rows made denser between builds) is counted and filled again: the pairs stay exactly the
+    all-pairs set."""
+    import lisse.neighbours.verlet_list as verlet_list
 
+    monkeypatch.setattr(verlet_list, "CHUNK", 64)  # many chunks, so rows straddle none and all pack
     rng = np.random.default_rng(5 + dim)
     x3 = np.zeros((n, 3))
     x3[:, :dim] = rng.random((n, dim))
     kind = np.zeros(n, dtype=np.int8)
     radius = 0.1 if dim == 2 else 0.15
     vl, xs, order, pairs = listed(x3, kind, radius, dim)
-    assert vl.longest > ROOM_EXTRA + 2
-    assert vl.builds == 1 and vl.overflows == 0 and vl.longest == vl.counts.max()
-    assert np.all(np.diff(vl.offs) == vl.counts)  # the first build: each row its own count
+    assert vl.longest > verlet_list.ROOM_EXTRA + 2
+    assert vl.builds == 1 and vl.overflows >= 1  # the first chunk's room (9) is too small: filled again
+    assert vl.longest == vl.counts.max()
+    assert np.all(np.diff(vl.offs) == vl.counts)
+    assert vl.nbrs.shape[0] <= 2 * verlet_list.GROW * vl.offs[-1] + 1024
     cl = CellList(Grid.covering(np.zeros(dim), np.ones(dim), vl.reach, dim))
     cl.build(xs)
-    vl.build(xs, kind, cl)  # again, with room from the first build's longest row
-    room = np.diff(vl.offs)
-    assert vl.overflows == 0 and room.max() <= int(ROOM * vl.longest) + ROOM_EXTRA
-    assert vl.nbrs.shape[0] <= 1.1 * room.sum() + 1
+    before = vl.overflows
+    vl.build(xs, kind, cl)  # again, with room from the first build's longest row: no chunk fills twice
+    assert vl.overflows == before and np.all(np.diff(vl.offs) == vl.counts)
     assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
-    vl.longest = 1  # as if the last build had only short rows: rows longer than 9 overflow
+    vl.longest = 1  # as if the last build had only short rows: every chunk's first fill is too small
     vl.build(xs, kind, cl)
-    assert vl.overflows == 1 and np.all(np.diff(vl.offs) == vl.counts)
+    assert vl.overflows == before + 1 and np.all(np.diff(vl.offs) == vl.counts)
     assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
 
 
@@ -162,11 +165,11 @@ def test_memory_estimate_and_the_cell_row_fallback(monkeypatch):
     listed_run = Simulation(case, threads=1)
     s = listed_run.system
     listed_run.run(None)
-    room = 1.2 * 4 * s.pairs.offs[-1]  # the row room of the last build, with the 20 % to grow
-    est = list_bytes(s.particles.n, 2, s.scheme.radius, case.dp)
-    assert 0.7 * room < est < 1.5 * room
+    held = s.pairs.nbrs.nbytes + s.pairs.offs.nbytes + s.pairs.counts.nbytes
+    est = list_bytes(s.particles.n, 2, s.scheme.radius, case.dp)  # at most: wall-wall pairs not taken off
+    assert 0.5 * est < held <= est
     # a list over the memory budget is not kept: the loop runs over cell rows, same physics
-    monkeypatch.setattr(lisse.system, "LIST_MAX_BYTES", 1000.0)
+    monkeypatch.setattr(lisse.system, "LIST_MAX_BYTES_PER_PARTICLE", 10.0)
     rows_run = Simulation(case, threads=1)
     assert rows_run.system.pairs is None and rows_run.system.cell_list.pairs is None
     rows_run.run(None)

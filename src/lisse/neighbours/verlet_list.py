@@ -22,10 +22,13 @@ The cell list stays valid between builds for any search of radius up to the supp
 are sized for (1 + skin) x the support (see System), and a particle is at most skin / 2 x the
 support from where its cell was taken. So the other compiled loops keep using cell rows.
 
-Wall-wall pairs are left out: they do nothing in the loops that use the list. Storage: one row
-per particle with room for every particle after it in the cell rows around it (so the list is
-filled in one branch-free pass, with no counting pass first), int32 indices: about
-4 x 2.5 x (pairs listed per particle) bytes per particle in 2D, 4 x 3.7 x in 3D.
+Wall-wall pairs are left out: they do nothing in the loops that use the list. Storage: the
+rows end to end, int32 indices, 4 bytes a listed pair (GROW = 1.1 times that allocated), and
+int64 offsets and counts. The rows are filled a chunk of CHUNK rows at a time into scratch rows
+of equal room (so a chunk fills in one branch-free pass with no counting pass first) and then
+packed. Rows with room for the longest row in every row took 424 bytes a particle in the 3D dam
+break (dp = 0.02 m, 176,786 particles: 22 pairs a row on average, room for 104); packed they
+take about 4 x 1.1 x 22 + 16.
 
 Listing each pair once halves the list and the pair terms computed: the WCSPH rates of the dam
 break (dp = 0.0175 m, t = 0.3 s, 8,055 particles, 1 thread, best of 5 x 100) took 1.56-1.67 ms
@@ -56,35 +59,21 @@ def _ahead(i, dy, dz, j0):
     return i + 1 if dy == 0 and dz == 0 else j0
 
 
-@njit(cache=True, parallel=True)
-def _candidates(cells, start, nx, ny, dim, reach, cap):
-    """The number of particles after each particle in the cell rows around it (its own row and
-    those ahead in the cell order): room for its row."""
-    ry, rz = offsets(dim, reach)
-    for i in prange(cells.shape[0]):
-        k = 0
-        for dz in range(0, rz + 1):
-            for dy in range(-ry if dz > 0 else 0, ry + 1):
-                j0, j1 = row_range(cells[i], dy, dz, nx, ny, start, reach)
-                k += j1 - _ahead(i, dy, dz, j0)
-        cap[i] = k
-
-
 @njit(cache=True, parallel=True, fastmath=True)
-def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahead):
-    """Row i is nbrs[offs[i]:offs[i] + counts[i]], its neighbours j > i in increasing order.
-    The fill writes every candidate into the next free slot and keeps it by moving on or not,
-    without a branch on the distance (about half the candidates are rejected, at random); a row
-    holds at most offs[i + 1] - offs[i] entries, and counts[i] is its number of neighbours
-    even where that is more (the caller then builds again with room for every row).
-    ahead[i]: the last j listed minus i (0 for an empty row)."""
+def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, i0, i1, room, scratch, counts, ahead):
+    """Rows i0 .. i1 - 1 into the scratch rows: row i is scratch[(i - i0) room:][:counts[i]], its
+    neighbours j > i in increasing order. The fill writes every candidate into the next free
+    slot and keeps it by moving on or not, without a branch on the distance (about half the
+    candidates are rejected, at random); a row holds at most `room` entries, and counts[i] is
+    its number of neighbours even where that is more (the caller then fills the rows again with
+    more room). ahead[i]: the last j listed minus i (0 for an empty row)."""
     ry, rz = offsets(dim, reach)
-    for i in prange(x.shape[0]):
+    for i in prange(i0, i1):
         fluid_i = kind[i] == 0
         xi0, xi1, xi2 = x[i, 0], x[i, 1], x[i, 2]
         c = cells[i]
-        k = offs[i]
-        end = offs[i + 1]
+        base = (i - i0) * room
+        k = 0
         for dz in range(0, rz + 1):
             for dy in range(-ry if dz > 0 else 0, ry + 1):
                 j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
@@ -92,12 +81,22 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, offs, nbrs, counts, ahe
                     a = xi0 - x[j, 0]
                     b = xi1 - x[j, 1]
                     e = xi2 - x[j, 2]
-                    if k < end:
-                        nbrs[k] = j
+                    if k < room:
+                        scratch[base + k] = j
                     k += (a * a + b * b + e * e < r2) & (fluid_i | (kind[j] == 0))
-        counts[i] = k - offs[i]
-        kept = min(k, end)
-        ahead[i] = nbrs[kept - 1] - i if kept > offs[i] else 0
+        counts[i] = k
+        kept = min(k, room)
+        ahead[i] = scratch[base + kept - 1] - i if kept > 0 else 0
+
+
+@njit(cache=True, parallel=True)
+def _pack(scratch, room, counts, offs, i0, i1, nbrs):
+    """Rows i0 .. i1 - 1 from the scratch rows into the list, each at its offset, end to end."""
+    for i in prange(i0, i1):
+        base = (i - i0) * room
+        o = offs[i]
+        for k in range(counts[i]):
+            nbrs[o + k] = scratch[base + k]
 
 
 @njit(cache=True, parallel=True)
@@ -136,18 +135,21 @@ def _cut_blocks(counts, ahead, bounds, spill):
     return used
 
 
-MAX_BYTES = 512 * 2**20  # a larger list is not kept: the loops use cell rows instead
-ROOM = 1.25  # room of a row: this times the longest row of the last build, plus ROOM_EXTRA
+MAX_BYTES_PER_PARTICLE = 400  # a larger list is not kept: the loops use cell rows instead
+CHUNK = 1 << 15  # rows filled at a time into the scratch rows, then packed end to end
+ROOM = 1.25  # room of a scratch row: this times the longest row so far, plus ROOM_EXTRA
 ROOM_EXTRA = 8
+GROW = 1.1  # the list's allocation: this times the pairs of the last build (room to grow)
 
 
 def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -> float:
-    """About how many bytes the list of n particles on a lattice of spacing dp takes: rows with
-    room for ROOM x (the pairs ahead of a particle within (1 + skin) radius: half the lattice
-    points of that ball or disc) + ROOM_EXTRA, int32, 10 % more allocated."""
+    """About how many bytes the list of n particles on a lattice of spacing dp takes at most:
+    the pairs ahead of a particle within (1 + skin) radius (half the lattice points of that
+    ball or disc; wall-wall pairs, not listed, are not taken off), int32, GROW times that
+    allocated, and the offsets and counts (int64)."""
     r = (1 + skin) * radius / dp
     ball = {1: 2 * r, 2: np.pi * r * r, 3: 4 / 3 * np.pi * r**3}[dim]
-    return 1.1 * 4 * n * (ROOM * 0.5 * ball + ROOM_EXTRA)
+    return n * (GROW * 4 * 0.5 * ball + 16)
 
 
 def block_count() -> int:
@@ -166,8 +168,9 @@ class VerletList:
         self.offs = np.zeros(1, dtype=np.int64)
         self.nbrs = np.zeros(0, dtype=np.int32)
         self.builds = 0
-        self.longest = 0  # the longest row of the last build (its room for the next)
-        self.overflows = 0  # builds that found a row longer than its room and filled again
+        self.longest = 0  # the longest row of the last build (the scratch rows' room for the next)
+        self.overflows = 0  # chunks that found a row longer than their room and filled again
+        self._scratch = np.zeros(0, dtype=np.int32)  # CHUNK rows of equal room, filled before packing
         self._built_on = None  # the build positions the list was made from
         self.counts = np.zeros(0, dtype=np.int64)
         self.bounds = np.zeros(2, dtype=np.int64)
@@ -184,42 +187,48 @@ class VerletList:
         for that array only, so particle fields replaced wholesale (a restored checkpoint)
         force a new build.
 
-        A row has room for min(candidates, ROOM x the longest row of the last build + ROOM_EXTRA)
-        pairs; the first build, and any build where a row turns out longer, fills again with room
-        for each row's own count."""
+        The rows are filled CHUNK at a time into scratch rows of equal room (ROOM x the longest
+        row so far + ROOM_EXTRA; a chunk with a longer row is filled again with more room), then
+        packed end to end: the list holds its pairs and nothing else, and the scratch rows are
+        the same few MB at any size."""
         n = x.shape[0]
         cells, start, nx, ny, dim, reach = cl.args
-        cap = np.empty(n, dtype=np.int64)
-        _candidates(cells, start, nx, ny, dim, reach, cap)
+        r2 = self.reach**2
         counts = np.empty(n, dtype=np.int64)
         ahead = np.empty(n, dtype=np.int64)
         offs = np.zeros(n + 1, dtype=np.int64)
-        counted = fits = False  # counts exact; every row within its room
-        if self.longest > 0:
-            room = np.minimum(cap, int(ROOM * self.longest) + ROOM_EXTRA)
-            np.cumsum(room, out=offs[1:])
-            self._fill_into(x, kind, cl, offs, counts, ahead)
-            counted = True
-            fits = not np.any(counts > room)
-            self.overflows += not fits
-        if not fits:  # room for each row's own count
-            if not counted:
-                _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, np.zeros(n + 1, dtype=np.int64),
-                      np.empty(1, dtype=np.int32), counts, ahead)  # counts only: every row has no room
-            np.cumsum(counts, out=offs[1:])
-            self._fill_into(x, kind, cl, offs, counts, ahead)
+        longest = max(self.longest, 1)
+        room = int(ROOM * longest) + ROOM_EXTRA
+        i0 = 0
+        while i0 < n:
+            i1 = min(n, i0 + CHUNK)
+            if self._scratch.shape[0] < (i1 - i0) * room:
+                self._scratch = np.empty(CHUNK * room, dtype=np.int32)
+            _fill(x, kind, cells, start, nx, ny, dim, reach, r2, i0, i1, room, self._scratch, counts, ahead)
+            top = int(counts[i0:i1].max())
+            if top > room:  # a row longer than its room: this chunk again, with room for it
+                self.overflows += 1
+                room = int(ROOM * top) + ROOM_EXTRA
+                continue
+            longest = max(longest, top)
+            np.cumsum(counts[i0:i1], out=offs[i0 + 1: i1 + 1])
+            offs[i0 + 1: i1 + 1] += offs[i0]
+            need = int(offs[i1])
+            if self.nbrs.shape[0] < need:  # more pairs than the last build: grow, keeping the rows so far
+                more = max(int(GROW * need * n / i1), need) + 1024
+                grown = np.empty(more, dtype=np.int32)
+                grown[: offs[i0]] = self.nbrs[: offs[i0]]
+                self.nbrs = grown
+            _pack(self._scratch, room, counts, offs, i0, i1, self.nbrs)
+            i0 = i1
+        total = int(offs[-1])
+        if self.nbrs.shape[0] > 2 * GROW * total + 1024:  # far fewer pairs than the allocation: give it back
+            self.nbrs = self.nbrs[: int(GROW * total) + 1024].copy()
         self.longest = int(counts.max()) if n else 0
         self.offs, self.counts = offs, counts
         self._blocks(counts, ahead)
         self._built_on = x
         self.builds += 1
-
-    def _fill_into(self, x, kind, cl, offs, counts, ahead) -> None:
-        cells, start, nx, ny, dim, reach = cl.args
-        need = int(offs[-1])
-        if self.nbrs.shape[0] < need or self.nbrs.shape[0] > 2 * need + 1024:
-            self.nbrs = np.empty(int(1.1 * need) + 1, dtype=np.int32)  # room to grow without reallocating
-        _fill(x, kind, cells, start, nx, ny, dim, reach, self.reach**2, offs, self.nbrs, counts, ahead)
 
     def _blocks(self, counts: np.ndarray, ahead: np.ndarray) -> None:
         """Cut the rows into blocks of consecutive particles holding about the same number of
