@@ -125,13 +125,31 @@ def test_unstable_case_stops_with_a_diagnostic(tmp_path):
     assert r.returncode == 3 and "Traceback" not in r.stderr and "blew up" in r.stderr
 
 
+def test_a_run_too_large_to_copy_points_at_its_latest_checkpoint(tmp_path, monkeypatch):
+    """Fields larger than the backend's copy limit are not copied in memory every 50 steps; the
+    blow-up message gives the latest checkpoint (written from a healthy state) instead."""
+    import lisse.backends.cpu as cpu
+
+    monkeypatch.setattr(cpu, "GOOD_COPY_MAX_BYTES", 0)
+    out = tmp_path / "run"
+    case = lisse.builtin_case("hydrostatic", dp=1 / 15, t_end=2.0, c0=1.5, checkpoint_every=0.05)
+    sim = Simulation(case)
+    with pytest.raises(BlowUp) as e:
+        sim.run(out)
+    msg = str(e.value)
+    assert sim.system.backend._good is None and not (out / "last_good.h5").exists()
+    assert "latest checkpoint" in msg and "checkpoint.h5" in msg
+    meta = read_checkpoint(out / "checkpoint.h5")[1]
+    report = json.loads((out / "blowup.json").read_text())
+    assert meta["t"] == sim.checkpoint_t < report["t"]
+
+
 def test_full_disk_gives_a_clear_error_and_keeps_the_checkpoint(tmp_path, monkeypatch):
     import lisse.io.atomic as atomic
 
     out = tmp_path / "run"
     case = lisse.builtin_case("hydrostatic", **SMALL)
     real = atomic.write_bytes
-    calls = {"n": 0}
 
     def failing(path, data):
         if str(path).endswith((".vtu", ".xdmf")) and (out / "checkpoint.h5").exists():

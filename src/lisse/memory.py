@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .backends.cpu import keeps_good_copy
+
 TRANSIENT = 150  # bytes a particle of temporaries, at a step's largest
 FIXED = 170 * 2**20  # Python, NumPy, h5py and the compiled loops (3D WCSPH loaded)
 
@@ -56,7 +58,8 @@ def run_bytes(system) -> int:
     the module docstring)."""
     held = sum(a.nbytes for a in held_arrays(system).values())
     ps = system.particles
-    fields = 0 if getattr(system.backend, "_good", None) else sum(a.nbytes for a in ps.fields.values())
+    copied = getattr(system.backend, "_good", None) is None and keeps_good_copy(ps.fields)
+    fields = sum(a.nbytes for a in ps.fields.values()) if copied else 0
     spare = 0
     if not ps._spare:
         kinds = {(a.shape, a.dtype.str): a.nbytes for a in ps.fields.values()}

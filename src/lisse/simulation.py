@@ -91,6 +91,7 @@ class Simulation:
         self.scheme.setup(self.system, self.integrator)  # an explicit scheme steps through the integrator
         self.t = 0.0
         self.step = 0
+        self.checkpoint_t = None  # the time of the latest checkpoint written
         self.dt = 0.0
         self.dt_first = None
         self.dt_min = np.inf
@@ -126,6 +127,7 @@ class Simulation:
             if isinstance(cb, ProbeRecorder):
                 cb.save()
         write_checkpoint(path, self.system.particles.fields, self._meta(), self._arrays())
+        self.checkpoint_t = self.t
 
     def restore(self, path) -> None:
         fields, meta, arrays = read_checkpoint(path)
@@ -163,7 +165,7 @@ class Simulation:
         """Run to t_end; write the run folder `out` if given. `progress` None: on a terminal.
         resume: continue from out/checkpoint.h5. callbacks: extra `Callback` objects, called
         after the built-in ones at every step."""
-        case, system = self.case, self.system
+        case = self.case
         out_path = Path(out) if out is not None else None
         if out_path is not None:
             out_path.mkdir(parents=True, exist_ok=True)
@@ -287,8 +289,10 @@ class Simulation:
     # -- early stops ------------------------------------------------------------------------
     def _snapshot(self):
         """The last good state: the particle fields (copied by the backend into buffers it keeps), the meta
-        data and the arrays of a checkpoint."""
-        return (self.system.backend.save_good(self.system.particles.fields), self._meta(), self._arrays())
+        data and the arrays of a checkpoint; None where the backend keeps no copy of fields that
+        large (the latest checkpoint is then the last good state)."""
+        fields = self.system.backend.save_good(self.system.particles.fields)
+        return None if fields is None else (fields, self._meta(), self._arrays())
 
     def _blow_up(self, out_path, report, good):
         report = {"t": self.t, "step": self.step, "dt": self.dt, **report}
@@ -303,6 +307,9 @@ class Simulation:
                 write_checkpoint(out_path / "last_good.h5", *good)
                 msg += (f". The last good state (t = {good[1]['t']:.6g} s) is in {str(out_path / 'last_good.h5')!r}, "
                         f"the report in {str(out_path / 'blowup.json')!r}")
+            elif self.checkpoint_t is not None:  # too large to copy in memory: the latest checkpoint is the last good state
+                msg += (f". The last good state is the latest checkpoint (t = {self.checkpoint_t:.6g} s), "
+                        f"{str(out_path / 'checkpoint.h5')!r}; the report is in {str(out_path / 'blowup.json')!r}")
             for cb in self.callbacks:
                 if isinstance(cb, ProbeRecorder):
                     cb.save()

@@ -3,7 +3,6 @@ its speed at free-slip plates, and is braked by no-slip ones as the analytic Sto
 import dataclasses
 
 import numpy as np
-import pytest
 
 import lisse
 

@@ -4,7 +4,6 @@ import copy
 import math
 import random
 
-import pytest
 
 import lisse
 from lisse import cli

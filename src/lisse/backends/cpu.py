@@ -4,7 +4,9 @@ Numba on the host's cores.
 What the time loop does at each step on every particle outside the schemes' loops and the
 integrators' updates goes through one object, the System's `backend`: the health check fused
 with the count of particles outside the domain (one pass), and the saved good state (copied
-into buffers it keeps, no allocation per copy). A later backend (GPU, domain decomposition) replaces this object; the
+into buffers it keeps, no allocation per copy; only while the fields take at most
+GOOD_COPY_MAX_BYTES: a copy of every field is 185 bytes a particle in 3D WCSPH, 740 MB at
+4 x 10^6 particles, and a run that large has its latest checkpoint as its last good state). A later backend (GPU, domain decomposition) replaces this object; the
 schemes' neighbour loops and the integrators' updates are still their own modules' compiled
 loops (not yet behind the backend).
 
@@ -19,6 +21,13 @@ import numpy as np
 from numba import njit, prange
 
 from .. import health
+
+GOOD_COPY_MAX_BYTES = 256 * 2**20  # particle fields larger than this are not copied in memory (see above)
+
+
+def keeps_good_copy(fields: dict) -> bool:
+    """Whether the backend keeps a copy of these particle fields in memory as the last good state."""
+    return sum(a.nbytes for a in fields.values()) <= GOOD_COPY_MAX_BYTES
 
 
 @njit(cache=True, parallel=True)
@@ -62,9 +71,13 @@ class CpuBackend:
         n_bad, self._outside = health.scan(ps, bounds, self._flags, self.system.domain)
         return health.report(ps, self._flags) if n_bad else None
 
-    def save_good(self, fields: dict) -> dict:
+    def save_good(self, fields: dict) -> dict | None:
         """A copy of every particle field, into buffers kept from the last copy where the fields
-        have the same shapes (no allocation per copy); returns it."""
+        have the same shapes (no allocation per copy); returns it. None, and no copy held, where
+        the fields are larger than GOOD_COPY_MAX_BYTES."""
+        if not keeps_good_copy(fields):
+            self._good = None
+            return None
         good = self._good
         if good is None or good.keys() != fields.keys() or any(good[k].shape != a.shape for k, a in fields.items()):
             good = {k: a.copy() for k, a in fields.items()}
