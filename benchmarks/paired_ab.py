@@ -3,6 +3,7 @@
     python benchmarks/paired_ab.py 8fea61a HEAD              # 2 threads, the full 1.5 s
     python benchmarks/paired_ab.py main WORKTREE --threads 1 --t-end 0.5
     python benchmarks/paired_ab.py main WORKTREE --case hydrostatic --t-end 1 --whole
+    python benchmarks/paired_ab.py WORKTREE WORKTREE --case dam-break-3d --set dp=0.03 --set-b precision=single
 
 Separate full runs of two revisions, one after the other, compare the machine's speed at two
 times as much as the code: on a virtual machine whose host speed changes by 1.5x within the hour
@@ -100,16 +101,23 @@ def main(argv=None) -> int:
     ap.add_argument("--chunk", type=int, default=200, help="steps per turn (default 200)")
     ap.add_argument("--case", default="dam-break", help="the built-in case (default dam-break)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a case override, e.g. dp=0.00875")
+    ap.add_argument("--set-b", action="append", default=[], metavar="KEY=VALUE",
+                    help="a case override for B only (A and B may then be the same revision)")
     ap.add_argument("--whole", action="store_true", help="time the whole step of the time loop (health check, "
                     "good state, probes), not only the scheme's step")
     args = ap.parse_args(argv)
     root = Path(__file__).resolve().parent.parent
     with tempfile.TemporaryDirectory() as tmp:
         procs = {}
-        for rev in (args.a, args.b):
-            env = dict(os.environ, PYTHONPATH=str(source_tree(rev, root, Path(tmp))))
-            overrides = json.dumps({k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)})
-            procs[rev] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end), args.case,
+        trees = {}
+        label = {"A": args.a, "B": args.b}
+        for side, rev in label.items():
+            if rev not in trees:
+                trees[rev] = source_tree(rev, root, Path(tmp))
+            env = dict(os.environ, PYTHONPATH=str(trees[rev]))
+            sets = args.set + (args.set_b if side == "B" else [])
+            overrides = json.dumps({k: _value(v) for k, v in (kv.split("=", 1) for kv in sets)})
+            procs[side] = subprocess.Popen([sys.executable, "-c", CHILD, str(args.threads), str(args.t_end), args.case,
                                            "1" if args.whole else "0", overrides], env=env,
                                           stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
 
@@ -119,10 +127,10 @@ def main(argv=None) -> int:
             p.stdin.flush()
             return json.loads(p.stdout.readline())
 
-        for rev in procs:  # compile, or load the cache: not counted
-            where = turn(rev, 1)["from"]
-            if rev != "WORKTREE" and not where.startswith(tmp):  # an installed lisse shadowed the copy
-                raise SystemExit(f"paired_ab: revision {rev} ran the lisse at {where}, not its copy")
+        for side in procs:  # compile, or load the cache: not counted
+            where = turn(side, 1)["from"]
+            if label[side] != "WORKTREE" and not where.startswith(tmp):  # an installed lisse shadowed the copy
+                raise SystemExit(f"paired_ab: revision {label[side]} ran the lisse at {where}, not its copy")
         total = {rev: 0.0 for rev in procs}
         steps = {rev: 0 for rev in procs}
         ratios = []
@@ -133,20 +141,20 @@ def main(argv=None) -> int:
                 total[rev] += x["s"]
                 steps[rev] += x["steps"]
             if all(x["steps"] == args.chunk for x in r.values()):
-                ratios.append(r[args.b]["s"] / r[args.a]["s"])
+                ratios.append(r["B"]["s"] / r["A"]["s"])
             done = any(x["steps"] < args.chunk for x in r.values())
-        n = r[args.a]["n"]
+        n = r["A"]["n"]
         for p in procs.values():
             p.stdin.close()
             p.wait()
-    print(f"# paired {args.case} {' '.join(args.set)} to t = {args.t_end} s, {args.threads} thread(s), turns of "
+    print(f"# paired {args.case} {' '.join(args.set)}{' (B: ' + ' '.join(args.set_b) + ')' if args.set_b else ''} to t = {args.t_end} s, {args.threads} thread(s), turns of "
           f"{args.chunk} steps{', whole steps' if args.whole else ''}; "
           f"load average {os.getloadavg()[0]:.2f}")
-    for rev in (args.a, args.b):
-        print(f"{rev:>12s}: {total[rev]:.2f} s over {steps[rev]} steps, {1e3 * total[rev] / steps[rev]:.3f} ms per "
-              f"step, {1e6 * total[rev] / steps[rev] / n:.3f} us per particle-step")
+    for side, rev in label.items():
+        print(f"{side} {rev:>12s}: {total[side]:.2f} s over {steps[side]} steps, {1e3 * total[side] / steps[side]:.3f} "
+              f"ms per step, {1e6 * total[side] / steps[side] / n:.3f} us per particle-step")
     q = np.percentile(ratios, [25, 50, 75]) if ratios else [float("nan")] * 3
-    print(f"B / A: total {total[args.b] / total[args.a]:.3f}; per turn median {q[1]:.3f} "
+    print(f"B / A: total {total['B'] / total['A']:.3f}; per turn median {q[1]:.3f} "
           f"(quartiles {q[0]:.3f}, {q[2]:.3f}; {len(ratios)} turns)")
     return 0
 

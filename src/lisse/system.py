@@ -168,7 +168,8 @@ class System:
             for flag, parts in flags.items():  # each treatment's flag on its own particles
                 parts.append(np.full(len(pts), flag == treatment.flag, dtype=np.int8))
             slips.append(np.full(len(pts), wall.slip_model(case.viscosity) == "free-slip", dtype=np.int8))
-            mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
+            if scheme.needs_mirror:
+                mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
             movers.append(np.full(len(pts), len(self.motions) if wall.motion is not None else -1, dtype=np.int16))
             if wall.motion is not None:
                 self.motions.append(wall.motion)
@@ -194,7 +195,8 @@ class System:
         x = np.concatenate(xs)
         ps = ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), np.concatenate(masses),
                          np.concatenate(kinds))
-        ps.add_field("mirror", np.concatenate(mirrors))  # wall particles' mirror images (no-slip walls)
+        if scheme.needs_mirror:
+            ps.add_field("mirror", np.concatenate(mirrors))  # wall particles' mirror images (no-slip walls)
         if self.conduction is not None:
             ps.add_field("T", np.concatenate(temps))
             ps.add_field("conducts", np.concatenate(conducts))
@@ -207,7 +209,8 @@ class System:
         if self.motions:  # moving walls: each particle's motion and its position at t = 0
             ps.add_field("motion", np.concatenate(movers))
             ps.add_field("body_x", ps.x.copy())
-            ps.add_field("body_mirror", ps.mirror.copy())
+            if scheme.needs_mirror:
+                ps.add_field("body_mirror", ps.mirror.copy())
         scheme.init_fields(ps, np.concatenate(states))
         return ps
 
@@ -297,6 +300,7 @@ class System:
         source particle's values, images.restrict keeps the particles' rows; without, the set is
         the particles themselves and images is None."""
         ps = self.particles
+        names = tuple(f for f in names if f in ps.fields)  # the no-slip offsets only where the scheme reads them
         images = self.images
         if images is None:
             self.sort()
@@ -381,7 +385,7 @@ class System:
             ps.v[sel] = m.velocity(X, t)
             if wall_acc is not None:
                 wall_acc[sel] = m.acceleration(X, t)
-            if hasattr(m, "rotate_vectors"):
+            if hasattr(m, "rotate_vectors") and self.scheme.needs_mirror:
                 ps.mirror[sel] = m.rotate_vectors(ps.body_mirror[sel], t)
 
     def to_wall_frame(self, k: int, x: np.ndarray) -> np.ndarray:

@@ -135,6 +135,9 @@ class Case:
     periodic: tuple = opt((), "", "periodic axes, e.g. [\"x\"]; needs domain")
     domain: Box | None = opt(None, "m", "the domain box {lo, hi}: particles leaving it are taken out, "
                              "periodic axes wrap in it; default: the tank's outer box")
+    precision: str = opt("double", "", "wcsph: precision of what the pair loops read of each particle: double, or "
+                         "single (float32 rows: positions from the domain's centre, velocities, densities, "
+                         "pressures; the particles' state, the sums and the time stepping stay double)")
     integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")
@@ -208,6 +211,8 @@ class Case:
             bad("frames", self.frames, "an integer >= 1")
         if not isinstance(self.frame_format, str) or self.frame_format not in FRAME_FORMATS:
             bad("frame_format", self.frame_format, ", ".join(FRAME_FORMATS))
+        if not isinstance(self.precision, str) or self.precision not in PRECISIONS:
+            bad("precision", self.precision, ", ".join(PRECISIONS))
         if not isinstance(self.frame_precision, str) or self.frame_precision not in PRECISIONS:
             bad("frame_precision", self.frame_precision, ", ".join(PRECISIONS))
         if (not isinstance(self.frame_compression, int) or isinstance(self.frame_compression, bool)
@@ -253,6 +258,9 @@ class Case:
                 bad(f"fluids[{k}].pressure", b.pressure, "a finite number (> 0 for a gas)")
         scheme = SCHEMES[self.scheme]
         scheme.validate(self)  # the scheme's own rules (schemes/)
+        if self.precision != "double" and "precision" not in scheme.options:
+            bad("precision", self.precision, f"double with scheme = {self.scheme!r} (single precision is for "
+                f"{', '.join(n for n, s in SCHEMES.items() if 'precision' in s.options)})")
         for k, w in enumerate(self.walls):
             treatment = w.boundary or self.boundary
             if treatment not in scheme.wall_treatments:

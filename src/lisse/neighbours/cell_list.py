@@ -118,19 +118,19 @@ class CellList:
 
     def __init__(self, grid: Grid):
         self.grid = grid
-        self.start = np.zeros(grid.n_cells + 1, dtype=np.int64)
+        self.start = np.zeros(grid.n_cells + 1, dtype=np.int32)  # int32: at most MAX_CELLS cells and 2^31 particles
         self._shape = np.array(grid.shape, dtype=np.int64)
         self._lower = grid.lower.astype(float)
-        self.cells = np.zeros(0, dtype=np.int64)
-        self._order = np.zeros(0, dtype=np.int64)
+        self.cells = np.zeros(0, dtype=np.int32)
+        self._order = np.zeros(0, dtype=np.int32)
         self.pairs = None  # a Verlet list on these cells, where the owner keeps one (verlet_list.py)
 
     def build(self, x: np.ndarray) -> np.ndarray | None:
         """Sort by cell; returns the permutation to apply, or None if the order is unchanged."""
         n = x.shape[0]
         if self.cells.shape[0] != n:
-            self.cells = np.empty(n, dtype=np.int64)
-            self._order = np.empty(n, dtype=np.int64)
+            self.cells = np.empty(n, dtype=np.int32)
+            self._order = np.empty(n, dtype=np.int32)
         cell_indices(x, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.grid.reach,
                      self.cells)
         counting_sort(self.cells, self.grid.n_cells, self._order, self.start)
@@ -143,7 +143,7 @@ class CellList:
     def cells_of(self, points: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The cell index of arbitrary points (N, 3), clamped into the grid like particles."""
         if out is None or out.shape[0] != points.shape[0]:
-            out = np.empty(points.shape[0], dtype=np.int64)
+            out = np.empty(points.shape[0], dtype=np.int32)
         cell_indices(points, self._lower, 1.0 / self.grid.cell_size, self._shape, self.grid.dim, self.grid.reach, out)
         return out
 

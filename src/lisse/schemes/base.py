@@ -57,6 +57,7 @@ class Scheme:
     reads: tuple = ("v", "rho", "mass", "kind")
     writes: tuple = ()
     uses_pair_list = False  # its rates run over the System's Verlet list where one is kept
+    needs_mirror = False  # its rates read each wall particle's mirror offset (field "mirror": no-slip walls)
     integrator = None  # an explicit scheme's integrator, given by `setup`
 
     # -- the case ---------------------------------------------------------------------------

@@ -166,6 +166,7 @@ class TransportVelocity(Scheme):
     scalars = ()
     scalar_rates = {}
     reads = ("v", "rho", "mass", "kind", "mirror", "v_shift")
+    needs_mirror = True
     writes = ("rho",)
 
     def __post_init__(self):

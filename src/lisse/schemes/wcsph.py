@@ -57,19 +57,21 @@ X0, X1, V0, V1, RHO, PR, M, VOL, X2, V2 = range(10)
 PACKED = 16
 
 
-def packed_rows(n: int) -> np.ndarray:
-    """An (n, PACKED) float array whose rows start on 64-byte boundaries."""
-    buf = np.zeros(n * PACKED + 8)
-    k = (-buf.ctypes.data % 64) // 8
+def packed_rows(n: int, dtype=np.float64) -> np.ndarray:
+    """An (n, PACKED) float array (float64: 128-byte rows; float32: 64-byte rows, one cache line
+    in 3D too) whose rows start on 64-byte boundaries."""
+    size = np.dtype(dtype).itemsize
+    buf = np.zeros(n * PACKED + 64 // size, dtype=dtype)
+    k = (-buf.ctypes.data % 64) // size
     return buf[k: k + n * PACKED].reshape(n, PACKED)
 
 
 @njit(cache=True, inline="always")
-def _pack_row(i, x, v, p, rho, mass, P):
+def _pack_row(i, x, v, p, rho, mass, P, origin):
     """Particle i's row of P (columns X0 .. V2; particle_terms says what they hold)."""
-    P[i, X0] = x[i, 0]
-    P[i, X1] = x[i, 1]
-    P[i, X2] = x[i, 2]
+    P[i, X0] = x[i, 0] - origin[0]
+    P[i, X1] = x[i, 1] - origin[1]
+    P[i, X2] = x[i, 2] - origin[2]
     P[i, V0] = v[i, 0]
     P[i, V1] = v[i, 1]
     P[i, V2] = v[i, 2]
@@ -80,18 +82,18 @@ def _pack_row(i, x, v, p, rho, mass, P):
 
 
 @njit(cache=True, parallel=True)
-def particle_terms(x, v, p, rho, mass, P):
-    """Pack what the pair loops read of each particle into its row of P: position [m], velocity
+def particle_terms(x, v, p, rho, mass, P, origin):
+    """Pack what the pair loops read of each particle into its row of P: position from `origin` [m], velocity
     [m/s], rho [kg/m^3], p / rho^2 [Pa m^6/kg^2], mass [kg] and volume m / rho [m^d] (columns
     X0 .. V2). One row per neighbour instead of seven arrays: fewer cache lines a pair reads
     (the rates of the dam break at t = 0.3 s in 0.91-0.95 x the time on 2 threads, 0.99-1.10 x on
     1; in-process A/B, median of per-round ratios)."""
     for i in prange(p.shape[0]):
-        _pack_row(i, x, v, p, rho, mass, P)
+        _pack_row(i, x, v, p, rho, mass, P, origin)
 
 
 @njit(cache=True, parallel=True)
-def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P):
+def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P, origin):
     """The Tait state (physics/eos.py: p, c) and particle_terms' packed rows in one pass, where no
     wall treatment changes pressures in between: one parallel loop fewer a step, which on a busy
     host costs as much as the loop's work (a launch waits for a free core). Same arithmetic as
@@ -106,7 +108,7 @@ def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P):
         else:
             p[i] = b * (r**gamma - 1.0) + pb
             c[i] = c0 * r**half
-        _pack_row(i, x, v, p, rho, mass, P)
+        _pack_row(i, x, v, p, rho, mass, P, origin)
 
 
 @njit(cache=True, inline="always")
@@ -467,9 +469,11 @@ class WCSPH(Scheme):
     density: Continuity | Summation = field(default_factory=Continuity)
     laminar: LaminarViscosity | None = None
     treatments: tuple = ()
+    precision: str = "double"  # of the packed rows the pair loops read: "double" or "single" (float32)
 
     name = "wcsph"
-    options = ("coef_sound", "c0", "density", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure")
+    options = ("coef_sound", "c0", "density", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure",
+               "precision")
     wall_treatments = ("dynamic", "ghost", "repulsive", "mirror")
     uses_pair_list = True
     scalars = ()  # integrated fields besides x, v, rho
@@ -481,6 +485,8 @@ class WCSPH(Scheme):
         self._ktag = self.kernel.tag(self.dim)
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
+        self._packed_dtype = np.float32 if self.precision == "single" else np.float64
+        self.origin = (0.0, 0.0, 0.0)  # what the packed positions are taken from (single: the domain's centre, setup)
         self.no_rep = np.zeros(0, dtype=np.int8)  # no particle repels (no repulsive walls)
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
         for t in self.treatments:
@@ -498,7 +504,7 @@ class WCSPH(Scheme):
                    diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
                    density=Summation() if case.density == "summation" else Continuity(),
                    laminar=LaminarViscosity(case.nu) if case.viscosity == "laminar" else None,
-                   treatments=tuple(treatments))
+                   treatments=tuple(treatments), precision=case.precision)
 
     @classmethod
     def validate(cls, case) -> None:
@@ -528,6 +534,21 @@ class WCSPH(Scheme):
     def radius(self) -> float:
         return self.kernel.radius(self.h)
 
+    def setup(self, system, integrator) -> None:
+        """Single precision: the packed positions are taken from the domain's centre (float32
+        resolves 1.2e-7 m at 1.6 m from it)."""
+        super().setup(system, integrator)
+        if self.precision == "single":
+            lo, hi = system.domain
+            c = [0.0, 0.0, 0.0]
+            c[: len(lo)] = [0.5 * (float(a) + float(b)) for a, b in zip(lo, hi)]
+            self.origin = tuple(c)
+
+    @property
+    def needs_mirror(self) -> bool:
+        """The no-slip wall velocity (boundaries/no_slip.py) is taken with the laminar viscosity only."""
+        return self.laminar is not None and self.laminar.nu > 0.0
+
     def _buffers(self, n: int):
         if n != self._n:
             self.p = np.zeros(n)
@@ -535,8 +556,8 @@ class WCSPH(Scheme):
             self.acc = np.zeros((n, 3))
             self.drho = np.zeros(n)
             self.mu_max = np.zeros(n)
-            self.packed = packed_rows(n)  # what the pair loops read of each particle (particle_terms)
-            self.vw = np.zeros((n, 3))
+            self.packed = packed_rows(n, self._packed_dtype)  # what the pair loops read of each particle
+            self.vw = None  # the walls' no-slip velocities, made at the first rates that need them
             self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
             self._n = n
@@ -583,15 +604,17 @@ class WCSPH(Scheme):
             self.eos.state(ps.rho, self.p, self.c)
             for t in self._pressure_passes:  # their passes before the pressure terms (ghost walls' pressure)
                 t.pressure_pass(self, ps, cl, sync)
-            particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed)
+            particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed, self.origin)
         else:
             e = self.eos
             tait_particle_terms(ps.x, ps.v, ps.rho, ps.mass, e.rho0, e.b, e.gamma, e.c0, e.background, self.p, self.c,
-                                self.packed)
+                                self.packed, self.origin)
         rep, k_rep, inv_hr = self.repulsion(ps)
         prm = self.constants(k_rep, inv_hr)
         vw = ps.v
         if prm.nu > 0.0:
+            if self.vw is None:
+                self.vw = np.zeros((ps.n, 3))
             vw = self.vw
             off = ps.mirror
             ref_cells = cl.cells_of(ps.x + off)
@@ -642,7 +665,7 @@ class WCSPH(Scheme):
         repulsive pair terms (the laminar term left out), summed by wall_forces_loop."""
         cells, start, nx, ny, dim, reach = cl.args
         P = packed_rows(view.n)
-        particle_terms(view.x, view.v, p, view.rho, view.mass, P)
+        particle_terms(view.x, view.v, p, view.rho, view.mass, P, (0.0, 0.0, 0.0))
         rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
                          self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
