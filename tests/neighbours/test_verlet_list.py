@@ -57,17 +57,17 @@ def test_rows_lie_end_to_end_and_chunks_with_longer_rows_fill_again(dim, n, monk
     assert vl.longest > verlet_list.ROOM_EXTRA + 2
     assert vl.builds == 1 and vl.overflows >= 1  # the first chunk's room (9) is too small: filled again
     assert vl.longest == vl.counts.max()
-    assert np.all(np.diff(vl.offs) == vl.counts)
+    assert np.all(np.diff(vl.offs) >= vl.counts)
     assert vl.nbrs.shape[0] <= 2 * verlet_list.GROW * vl.offs[-1] + 1024
     cl = CellList(Grid.covering(np.zeros(dim), np.ones(dim), vl.reach, dim))
     cl.build(xs)
     before = vl.overflows
     vl.build(xs, kind, cl)  # again, with room from the first build's longest row: no chunk fills twice
-    assert vl.overflows == before and np.all(np.diff(vl.offs) == vl.counts)
+    assert vl.overflows == before and np.all(np.diff(vl.offs) >= vl.counts)
     assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
     vl.longest = 1  # as if the last build had only short rows: every chunk's first fill is too small
     vl.build(xs, kind, cl)
-    assert vl.overflows == before + 1 and np.all(np.diff(vl.offs) == vl.counts)
+    assert vl.overflows == before + 1 and np.all(np.diff(vl.offs) >= vl.counts)
     assert {frozenset((int(order[i]), int(order[j]))) for i in range(n) for j in vl.pairs(i)} == pairs
 
 
@@ -178,3 +178,28 @@ def test_memory_estimate_and_the_cell_row_fallback(monkeypatch):
     assert listed_run.step == rows_run.step
     # the same sums in another order (the cell-row run sorts at every step): rounding apart
     assert np.abs(xa - xb).max() < 1e-9
+
+
+def test_a_step_of_2_16_or_more_is_listed_in_three_entries():
+    """A neighbour more than 2^16 places ahead in the sorted order (here: 70,000 wall particles on
+    a long line lie between two fluid particles one cell row apart) takes an escape and two
+    entries; the row reads back exactly."""
+    from lisse.neighbours.verlet_list import STEP_MAX
+
+    n_wall = 70_000
+    x3 = np.zeros((n_wall + 2, 3))
+    x3[:n_wall, 0] = 1.0 + 0.12 * np.arange(n_wall)  # farther apart than the reach: no wall has a neighbour
+    x3[:n_wall, 1] = 0.05
+    x3[n_wall] = (0.05, 0.05, 0.0)  # fluid A, in the first cell row
+    x3[n_wall + 1] = (0.05, 0.13, 0.0)  # fluid B, 0.08 above it, in the next cell row
+    kind = np.ones(n_wall + 2, dtype=np.int8)
+    kind[n_wall:] = 0
+    vl = VerletList(0.1, 0.1)
+    cl = CellList(Grid.covering(np.zeros(2), np.array([x3[:, 0].max() + 1.0, 0.3]), vl.reach, 2))
+    order = cl.build(x3)
+    xs, ks = x3[order].copy(), kind[order].copy()
+    vl.build(xs, ks, cl)
+    a, b = (int(np.nonzero(order == k)[0][0]) for k in (n_wall, n_wall + 1))
+    assert b - a >= STEP_MAX
+    assert vl.pairs(a).tolist() == [b] and vl.offs[a + 1] - vl.offs[a] == 3
+    assert sum(len(vl.pairs(i)) for i in range(len(xs))) == 1

@@ -23,12 +23,14 @@ are sized for (1 + skin) x the support (see System), and a particle is at most s
 support from where its cell was taken. So the other compiled loops keep using cell rows.
 
 Wall-wall pairs are left out: they do nothing in the loops that use the list. Storage: the
-rows end to end, int32 indices, 4 bytes a listed pair (GROW = 1.1 times that allocated), and
-int64 offsets and counts. The rows are filled a chunk of CHUNK rows at a time into scratch rows
-of equal room (so a chunk fills in one branch-free pass with no counting pass first) and then
-packed. Rows with room for the longest row in every row took 424 bytes a particle in the 3D dam
-break (dp = 0.02 m, 176,786 particles: 22 pairs a row on average, room for 104); packed they
-take about 4 x 1.1 x 22 + 16.
+rows end to end, each neighbour as the step from the one before it (from i for the first) in a
+uint16, or in three where the step is 2^16 or more (the first neighbour in the cell rows a
+layer ahead, in a large 3D grid: a few a row); GROW = 1.1 times that allocated, and int64
+offsets and counts. The rows are filled a chunk of CHUNK rows at a time into scratch rows of
+equal room (int32, so a chunk fills in one branch-free pass with no counting pass first) and
+then packed. In the 3D dam break at dp = 0.02 m (176,786 particles, 22 pairs a row on
+average): rows with room for the longest row took 424 bytes a particle, int32 rows end to end
+144, steps in uint16 ...
 
 Listing each pair once halves the list and the pair terms computed: the WCSPH rates of the dam
 break (dp = 0.0175 m, t = 0.3 s, 8,055 particles, 1 thread, best of 5 x 100) took 1.56-1.67 ms
@@ -89,14 +91,53 @@ def _fill(x, kind, cells, start, nx, ny, dim, reach, r2, i0, i1, room, scratch, 
         ahead[i] = scratch[base + kept - 1] - i if kept > 0 else 0
 
 
+STEP_MAX = 1 << 16  # a step from one listed neighbour to the next below this takes one uint16 entry
+
+
+@njit(cache=True, inline="always")
+def next_neighbour(nbrs, k, j):
+    """Read the entry at k of a row: (k of the next entry, the neighbour), the row's previous
+    neighbour being j (the row's own particle i before its first). An entry is the step from
+    the previous neighbour (1 .. STEP_MAX - 1), or 0 and then the step's low and high 16 bits."""
+    d = np.int64(nbrs[k])
+    if d == 0:
+        return k + 3, j + (np.int64(nbrs[k + 1]) | (np.int64(nbrs[k + 2]) << 16))
+    return k + 1, j + d
+
+
+@njit(cache=True, parallel=True)
+def _encoded_lengths(scratch, room, counts, i0, i1, lens):
+    """The entries (uint16) that rows i0 .. i1 - 1 of the scratch rows take in the list."""
+    for i in prange(i0, i1):
+        base = (i - i0) * room
+        last = i
+        n = 0
+        for k in range(counts[i]):
+            j = scratch[base + k]
+            n += 1 if j - last < STEP_MAX else 3
+            last = j
+        lens[i] = n
+
+
 @njit(cache=True, parallel=True)
 def _pack(scratch, room, counts, offs, i0, i1, nbrs):
-    """Rows i0 .. i1 - 1 from the scratch rows into the list, each at its offset, end to end."""
+    """Rows i0 .. i1 - 1 from the scratch rows into the list, each from its offset, as steps."""
     for i in prange(i0, i1):
         base = (i - i0) * room
         o = offs[i]
+        last = i
         for k in range(counts[i]):
-            nbrs[o + k] = scratch[base + k]
+            j = scratch[base + k]
+            d = j - last
+            last = j
+            if d < STEP_MAX:
+                nbrs[o] = d
+                o += 1
+            else:
+                nbrs[o] = 0
+                nbrs[o + 1] = d & 0xFFFF
+                nbrs[o + 2] = d >> 16
+                o += 3
 
 
 @njit(cache=True, parallel=True)
@@ -145,11 +186,13 @@ GROW = 1.1  # the list's allocation: this times the pairs of the last build (roo
 def list_bytes(n: int, dim: int, radius: float, dp: float, skin: float = SKIN) -> float:
     """About how many bytes the list of n particles on a lattice of spacing dp takes at most:
     the pairs ahead of a particle within (1 + skin) radius (half the lattice points of that
-    ball or disc; wall-wall pairs, not listed, are not taken off), int32, GROW times that
-    allocated, and the offsets and counts (int64)."""
+    ball or disc; wall-wall pairs, not listed, are not taken off), a uint16 each and two more
+    for each of the cell rows ahead (the long steps), GROW times that allocated, and the offsets
+    and counts (int64)."""
     r = (1 + skin) * radius / dp
     ball = {1: 2 * r, 2: np.pi * r * r, 3: 4 / 3 * np.pi * r**3}[dim]
-    return n * (GROW * 4 * 0.5 * ball + 16)
+    rows_ahead = {1: 1, 2: 2, 3: 5}[dim]
+    return n * (GROW * 2 * (0.5 * ball + 2 * rows_ahead) + 16)
 
 
 def block_count() -> int:
@@ -166,13 +209,14 @@ class VerletList:
         self.radius = float(radius)  # the support the list must cover [m]
         self.skin = float(skin)
         self.offs = np.zeros(1, dtype=np.int64)
-        self.nbrs = np.zeros(0, dtype=np.int32)
+        self.nbrs = np.zeros(0, dtype=np.uint16)  # the rows end to end, as steps (next_neighbour)
         self.builds = 0
         self.longest = 0  # the longest row of the last build (the scratch rows' room for the next)
         self.overflows = 0  # chunks that found a row longer than their room and filled again
         self._scratch = np.zeros(0, dtype=np.int32)  # CHUNK rows of equal room, filled before packing
         self._built_on = None  # the build positions the list was made from
         self.counts = np.zeros(0, dtype=np.int64)
+        self._work = np.zeros((2, 0), dtype=np.int64)  # the builds' per-row scratch (ahead, encoded lengths)
         self.bounds = np.zeros(2, dtype=np.int64)
         self.spill = np.zeros(1, dtype=np.int64)
 
@@ -194,9 +238,13 @@ class VerletList:
         n = x.shape[0]
         cells, start, nx, ny, dim, reach = cl.args
         r2 = self.reach**2
-        counts = np.empty(n, dtype=np.int64)
-        ahead = np.empty(n, dtype=np.int64)
-        offs = np.zeros(n + 1, dtype=np.int64)
+        if self.counts.shape[0] != n:  # the arrays of the last build are reused: no temporaries a particle
+            self.counts = np.empty(n, dtype=np.int64)
+            self.offs = np.zeros(n + 1, dtype=np.int64)
+            self._work = np.empty((2, n), dtype=np.int64)
+        counts, offs = self.counts, self.offs
+        ahead, lens = self._work
+        self._built_on = None  # the list is being rebuilt: it holds for no positions until done
         longest = max(self.longest, 1)
         room = int(ROOM * longest) + ROOM_EXTRA
         i0 = 0
@@ -211,12 +259,13 @@ class VerletList:
                 room = int(ROOM * top) + ROOM_EXTRA
                 continue
             longest = max(longest, top)
-            np.cumsum(counts[i0:i1], out=offs[i0 + 1: i1 + 1])
+            _encoded_lengths(self._scratch, room, counts, i0, i1, lens)
+            np.cumsum(lens[i0:i1], out=offs[i0 + 1: i1 + 1])
             offs[i0 + 1: i1 + 1] += offs[i0]
             need = int(offs[i1])
             if self.nbrs.shape[0] < need:  # more pairs than the last build: grow, keeping the rows so far
                 more = max(int(GROW * need * n / i1), need) + 1024
-                grown = np.empty(more, dtype=np.int32)
+                grown = np.empty(more, dtype=np.uint16)
                 grown[: offs[i0]] = self.nbrs[: offs[i0]]
                 self.nbrs = grown
             _pack(self._scratch, room, counts, offs, i0, i1, self.nbrs)
@@ -225,7 +274,6 @@ class VerletList:
         if self.nbrs.shape[0] > 2 * GROW * total + 1024:  # far fewer pairs than the allocation: give it back
             self.nbrs = self.nbrs[: int(GROW * total) + 1024].copy()
         self.longest = int(counts.max()) if n else 0
-        self.offs, self.counts = offs, counts
         self._blocks(counts, ahead)
         self._built_on = x
         self.builds += 1
@@ -253,4 +301,9 @@ class VerletList:
 
     def pairs(self, i: int) -> np.ndarray:
         """The listed neighbours j > i of particle i (for tests)."""
-        return self.nbrs[self.offs[i]: self.offs[i] + self.counts[i]]
+        out = []
+        k, j = int(self.offs[i]), i
+        while k < self.offs[i + 1]:
+            k, j = next_neighbour(self.nbrs, k, j)
+            out.append(j)
+        return np.array(out, dtype=np.int64)

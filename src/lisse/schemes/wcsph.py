@@ -41,6 +41,7 @@ from ..errors import CaseError
 from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq
 from ..neighbours.cell_list import CellList, offsets, row_range
+from ..neighbours.verlet_list import next_neighbour
 from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
@@ -332,8 +333,9 @@ def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, n_s
         fluid_i = kind[i] == 0
         own_i = _own(i, P, vw)
         sums = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-        for k in range(offs[i], offs[i] + counts[i]):
-            j = nbrs[k]
+        k, end, j = offs[i], offs[i + 1], np.int64(i)
+        while k < end:
+            k, j = next_neighbour(nbrs, k, j)
             if fluid_i:
                 ti, tj = _pair(own_i, j, P, kind, vw, rep, dim, kcode, prm)
             else:  # a wall particle lists fluid particles only
@@ -374,7 +376,8 @@ def _finish_block(b, bounds, spill_len, spill, work, kind, prm, continuity_fluid
 def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag, ktag, prm, continuity_fluid,
                        vw, rep, acc, drho, mu_max):
     """wcsph_rates over the pairs of a Verlet list that holds each pair once
-    (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i] + counts[i]], every j > i): each
+    (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i + 1]], every j > i, read by
+    next_neighbour): each
     pair's terms are computed once and added to both particles' sums.
 
     The rows are taken in blocks of consecutive particles (block b: rows bounds[b] ..
