@@ -61,7 +61,8 @@ def test_health_check_counts_the_domain_for_the_next_step_once():
 
 
 def test_fused_state_and_rows_match_the_two_passes():
-    """tait_particle_terms gives the same bits as the equation of state and particle_terms."""
+    """tait_particle_terms gives the same bits as the equation of state and particle_terms, and
+    the pressures alone (Tait.pressure_into) the same bits as the full state."""
     from lisse.schemes.wcsph import packed_rows, particle_terms, tait_particle_terms
 
     sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=1.0))
@@ -73,5 +74,6 @@ def test_fused_state_and_rows_match_the_two_passes():
     e.state(rho, p1, c1)
     origin = (0.5, 0.25, 0.0)
     particle_terms(ps.x, ps.v, p1, rho, ps.mass, P1, origin)
-    tait_particle_terms(ps.x, ps.v, rho, ps.mass, e.rho0, e.b, e.gamma, e.c0, e.background, p2, c2, P2, origin)
-    assert np.array_equal(p1, p2) and np.array_equal(c1, c2) and np.array_equal(P1, P2)
+    tait_particle_terms(ps.x, ps.v, rho, ps.mass, e.rho0, e.b, e.gamma, e.background, p2, P2, origin)
+    e.pressure_into(rho, c2)
+    assert np.array_equal(p1, p2) and np.array_equal(p1, c2) and np.array_equal(P1, P2)

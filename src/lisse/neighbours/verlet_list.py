@@ -25,8 +25,8 @@ support from where its cell was taken. So the other compiled loops keep using ce
 Wall-wall pairs are left out: they do nothing in the loops that use the list. Storage: the
 rows end to end, each neighbour as the step from the one before it (from i for the first) in a
 uint16, or in three where the step is 2^16 or more (the first neighbour in the cell rows a
-layer ahead, in a large 3D grid: a few a row); GROW = 1.1 times that allocated, and int64
-offsets and counts. The rows are filled a chunk of CHUNK rows at a time into scratch rows of
+layer ahead, in a large 3D grid: a few a row); GROW = 1.1 times that allocated, int64 offsets
+and int32 counts. The rows are filled a chunk of CHUNK rows at a time into scratch rows of
 equal room (int32, so a chunk fills in one branch-free pass with no counting pass first) and
 then packed. In the 3D dam break at dp = 0.02 m (176,786 particles, 22 pairs a row on
 average): rows with room for the longest row took 424 bytes a particle, int32 rows end to end
@@ -107,7 +107,8 @@ def next_neighbour(nbrs, k, j):
 
 @njit(cache=True, parallel=True)
 def _encoded_lengths(scratch, room, counts, i0, i1, lens):
-    """The entries (uint16) that rows i0 .. i1 - 1 of the scratch rows take in the list."""
+    """The entries (uint16) that rows i0 .. i1 - 1 of the scratch rows take in the list, into
+    lens[i + 1] (the offsets, before they are summed)."""
     for i in prange(i0, i1):
         base = (i - i0) * room
         last = i
@@ -116,7 +117,7 @@ def _encoded_lengths(scratch, room, counts, i0, i1, lens):
             j = scratch[base + k]
             n += 1 if j - last < STEP_MAX else 3
             last = j
-        lens[i] = n
+        lens[i + 1] = n
 
 
 @njit(cache=True, parallel=True)
@@ -215,8 +216,8 @@ class VerletList:
         self.overflows = 0  # chunks that found a row longer than their room and filled again
         self._scratch = np.zeros(0, dtype=np.int32)  # CHUNK rows of equal room, filled before packing
         self._built_on = None  # the build positions the list was made from
-        self.counts = np.zeros(0, dtype=np.int64)
-        self._work = np.zeros((2, 0), dtype=np.int64)  # the builds' per-row scratch (ahead, encoded lengths)
+        self.counts = np.zeros(0, dtype=np.int32)
+        self._ahead = np.zeros(0, dtype=np.int32)  # each row's last neighbour - i (the blocks' spills)
         self.bounds = np.zeros(2, dtype=np.int64)
         self.spill = np.zeros(1, dtype=np.int64)
 
@@ -239,11 +240,10 @@ class VerletList:
         cells, start, nx, ny, dim, reach = cl.args
         r2 = self.reach**2
         if self.counts.shape[0] != n:  # the arrays of the last build are reused: no temporaries a particle
-            self.counts = np.empty(n, dtype=np.int64)
+            self.counts = np.empty(n, dtype=np.int32)
             self.offs = np.zeros(n + 1, dtype=np.int64)
-            self._work = np.empty((2, n), dtype=np.int64)
-        counts, offs = self.counts, self.offs
-        ahead, lens = self._work
+            self._ahead = np.empty(n, dtype=np.int32)
+        counts, offs, ahead = self.counts, self.offs, self._ahead
         self._built_on = None  # the list is being rebuilt: it holds for no positions until done
         longest = max(self.longest, 1)
         room = int(ROOM * longest) + ROOM_EXTRA
@@ -259,9 +259,10 @@ class VerletList:
                 room = int(ROOM * top) + ROOM_EXTRA
                 continue
             longest = max(longest, top)
-            _encoded_lengths(self._scratch, room, counts, i0, i1, lens)
-            np.cumsum(lens[i0:i1], out=offs[i0 + 1: i1 + 1])
-            offs[i0 + 1: i1 + 1] += offs[i0]
+            _encoded_lengths(self._scratch, room, counts, i0, i1, offs)
+            rows = offs[i0 + 1: i1 + 1]
+            np.cumsum(rows, out=rows)
+            rows += offs[i0]
             need = int(offs[i1])
             if self.nbrs.shape[0] < need:  # more pairs than the last build: grow, keeping the rows so far
                 more = max(int(GROW * need * n / i1), need) + 1024

@@ -32,6 +32,18 @@ def tait_state(rho, rho0, b, gamma, c0, pb, p, c):
         c[i] = c0 * r**half
 
 
+@njit(cache=True, parallel=True)
+def tait_pressure(rho, rho0, b, gamma, pb, p):
+    """Pressure p of every particle from its density (Tait), the same bits as tait_state's."""
+    for i in prange(rho.shape[0]):
+        r = rho[i] / rho0
+        if gamma == 7.0:
+            r3 = r * r * r
+            p[i] = b * (r3 * r3 * r - 1.0) + pb
+        else:
+            p[i] = b * (r**gamma - 1.0) + pb
+
+
 @dataclass(frozen=True)
 class Tait:
     """The Tait equation of state for a weakly-compressible liquid."""
@@ -54,4 +66,9 @@ class Tait:
         return self.rho0 * (1.0 + np.asarray(p, dtype=float) / self.b) ** (1.0 / self.gamma)
 
     def state(self, rho, p, c) -> None:
+        """Pressure p [Pa] and sound speed c [m/s] of every particle, into the arrays given."""
         tait_state(rho, self.rho0, self.b, self.gamma, self.c0, self.background, p, c)
+
+    def pressure_into(self, rho, p) -> None:
+        """Pressure p [Pa] of every particle, into the array given (no sound speeds)."""
+        tait_pressure(rho, self.rho0, self.b, self.gamma, self.background, p)

@@ -94,21 +94,18 @@ def particle_terms(x, v, p, rho, mass, P, origin):
 
 
 @njit(cache=True, parallel=True)
-def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, c0, pb, p, c, P, origin):
-    """The Tait state (physics/eos.py: p, c) and particle_terms' packed rows in one pass, where no
+def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, pb, p, P, origin):
+    """The Tait pressure (physics/eos.py) and particle_terms' packed rows in one pass, where no
     wall treatment changes pressures in between: one parallel loop fewer a step, which on a busy
     host costs as much as the loop's work (a launch waits for a free core). Same arithmetic as
-    the two passes, so the same bits."""
-    half = 0.5 * (gamma - 1.0)
+    the two passes, so the same bits. (The sound speeds are not kept: the pair terms take c0.)"""
     for i in prange(rho.shape[0]):
         r = rho[i] / rho0
         if gamma == 7.0:
             r3 = r * r * r
             p[i] = b * (r3 * r3 * r - 1.0) + pb
-            c[i] = c0 * r3
         else:
             p[i] = b * (r**gamma - 1.0) + pb
-            c[i] = c0 * r**half
         _pack_row(i, x, v, p, rho, mass, P, origin)
 
 
@@ -555,20 +552,23 @@ class WCSPH(Scheme):
     def _buffers(self, n: int):
         if n != self._n:
             self.p = np.zeros(n)
-            self.c = np.zeros(n)
-            self.acc = np.zeros((n, 3))
-            self.drho = np.zeros(n)
-            self.mu_max = np.zeros(n)
+            # Both sides' sums of the listed pairs (wcsph_rates_listed), and in the same rows the
+            # rates made of them: acc, drho and mu_max are columns of `work` (40 bytes a particle
+            # fewer than arrays of their own). Each block stores its particles' rates over their
+            # sums only after it has read them (_finish_block).
+            self.work = np.zeros((n, 6))
+            self.acc = self.work[:, 0:3]
+            self.drho = self.work[:, 3]
+            self.mu_max = self.work[:, 5]
             self.packed = packed_rows(n, self._packed_dtype)  # what the pair loops read of each particle
             self.vw = None  # the walls' no-slip velocities, made at the first rates that need them
-            self.work = np.zeros((n, 6))  # both sides' sums of the listed pairs (wcsph_rates_listed)
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
             self._n = n
 
     def update_pressure(self, ps) -> None:
         """Pressure and sound speed of every particle from its density (for probes and output)."""
         self._buffers(ps.n)
-        self.eos.state(ps.rho, self.p, self.c)
+        self.eos.pressure_into(ps.rho, self.p)
 
     def constants(self, k_rep: float, inv_hr: float, laminar: bool = True) -> PairConstants:
         """The PairConstants of this scheme with the repulsive walls' k_rep and inv_hr (see
@@ -591,7 +591,7 @@ class WCSPH(Scheme):
         return prm
 
     def rates(self, ps, cl: CellList, sync=None):
-        """Rates of the sorted particle set `ps`: (acc, drho); also sets p, c and mu_max.
+        """Rates of the sorted particle set `ps`: (acc, drho); also sets p and mu_max.
         sync(*arrays): makes periodic images take their real particles' values (None: no images)."""
         self._buffers(ps.n)
         cells, start, nx, ny, dim, reach = cl.args
@@ -604,14 +604,14 @@ class WCSPH(Scheme):
             if sync is not None:
                 sync(ps.rho)
         if self._pressure_passes:
-            self.eos.state(ps.rho, self.p, self.c)
+            self.eos.pressure_into(ps.rho, self.p)
             for t in self._pressure_passes:  # their passes before the pressure terms (ghost walls' pressure)
                 t.pressure_pass(self, ps, cl, sync)
             particle_terms(ps.x, ps.v, self.p, ps.rho, ps.mass, self.packed, self.origin)
         else:
             e = self.eos
-            tait_particle_terms(ps.x, ps.v, ps.rho, ps.mass, e.rho0, e.b, e.gamma, e.c0, e.background, self.p, self.c,
-                                self.packed, self.origin)
+            tait_particle_terms(ps.x, ps.v, ps.rho, ps.mass, e.rho0, e.b, e.gamma, e.background, self.p, self.packed,
+                                self.origin)
         rep, k_rep, inv_hr = self.repulsion(ps)
         prm = self.constants(k_rep, inv_hr)
         vw = ps.v
