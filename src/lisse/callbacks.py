@@ -14,6 +14,7 @@ import numpy as np
 
 from .io import write_probes_csv
 from .io.frames import FRAME_FORMATS
+from .io.xdmf import Rows
 
 SCALAR_NAMES = {"T": "temperature", "e": "energy"}
 
@@ -70,19 +71,24 @@ class FrameWriter(Callback):
         self.entries: list[dict] = []
         self.io_s = 0.0
 
-    def frame_data(self, system) -> tuple[np.ndarray, dict]:
+    def frame_data(self, system) -> tuple:
+        """(points, fields) of a frame in id order, as Rows (io/xdmf.py): each makes the rows of a
+        slice when the format asks, so a frame holds a block's copy of a field at a time."""
         ps = system.particles
         order = ps.by_id()
         real = self.real
-        data = {"velocity": lambda: ps.v[order].astype(real),
-                "density": lambda: ps.rho[order].astype(real),
-                "pressure": lambda: np.asarray(system.scheme.p)[order].astype(real),
-                "kind": lambda: ps.kind[order].astype(np.uint8),
-                "id": lambda: ps.id[order].astype(np.int32 if ps.n == 0 or ps.id.max() < 2**31 else np.int64)}
+        n = ps.n
+        ids = np.int32 if ps.n == 0 or ps.id.max() < 2**31 else np.int64
+        p = np.asarray(system.scheme.p)
+        data = {"velocity": lambda sl: ps.v[order[sl]].astype(real),
+                "density": lambda sl: ps.rho[order[sl]].astype(real),
+                "pressure": lambda sl: p[order[sl]].astype(real),
+                "kind": lambda sl: ps.kind[order[sl]].astype(np.uint8),
+                "id": lambda sl: ps.id[order[sl]].astype(ids)}
         for f in system.scalars:  # temperature "T", specific internal energy "e"
-            data[SCALAR_NAMES.get(f, f)] = lambda f=f: ps.fields[f][order].astype(real)
+            data[SCALAR_NAMES.get(f, f)] = lambda sl, f=f: ps.fields[f][order[sl]].astype(real)
         wanted = [k for k in data if not self.fields or k in self.fields]
-        return ps.x[order, : system.dim], {k: data[k]() for k in wanted}
+        return Rows(n, lambda sl: ps.x[order[sl], : system.dim]), {k: Rows(n, data[k]) for k in wanted}
 
     def write(self, sim) -> None:
         t0 = time.perf_counter()

@@ -147,3 +147,30 @@ def test_1d_frames_with_their_extra_fields(tmp_path, name, field):
     key = {"energy": "e", "temperature": "T"}[field]
     assert np.array_equal(np.ravel(m.point_data[field]), ps.fields[key][order])
     assert key in lisse.load_run(tmp_path / name).frame(-1)
+
+
+def test_a_frame_is_made_and_written_a_block_at_a_time(tmp_path, monkeypatch):
+    """Fields given as Rows are made a block of rows at a time (never whole) and read back
+    exactly as arrays given whole are; 2D points are padded to 3 components."""
+    import lisse.io.xdmf as xdmf
+
+    monkeypatch.setattr(xdmf, "BLOCK", 128)
+    rng = np.random.default_rng(4)
+    n = 1000
+    x, v, kind = rng.random((n, 2)), rng.random((n, 3)).astype(np.float32), rng.integers(0, 2, n).astype(np.uint8)
+    asked = []
+
+    def rows_of(a):
+        def make(sl):
+            asked.append(sl.stop - sl.start)
+            return a[sl]
+        return xdmf.Rows(n, make)
+
+    xdmf.write_frame(tmp_path / "a.h5", rows_of(x), {"velocity": rows_of(v), "kind": rows_of(kind)})
+    xdmf.write_frame(tmp_path / "b.h5", x, {"velocity": v, "kind": kind})
+    assert max(asked) == 128 and sum(asked) == 3 * n
+    (pa, da), (pb, db) = xdmf.read_frame(tmp_path / "a.h5"), xdmf.read_frame(tmp_path / "b.h5")
+    assert np.array_equal(pa, pb) and np.array_equal(pa[:, :2], x) and not pa[:, 2].any()
+    assert all(np.array_equal(da[k], db[k]) for k in db) and np.array_equal(da["velocity"], v)
+    with pytest.raises(ValueError, match="kind"):
+        xdmf.write_frame(tmp_path / "c.h5", x, {"kind": kind[:10]})

@@ -1,6 +1,8 @@
 """The frame formats a run can write (the case's `frame_format`), behind one registry.
 
-Each format writes one frame file (`write`: returns its index entry), rewrites its index of the
+Each format writes one frame file (`write(out, k, t, points, data)`: the points and fields as
+arrays or as xdmf.Rows, which make the rows of a slice, so that a format can make them a block
+at a time; returns its index entry), rewrites its index of the
 frames so far (`write_index`), reads its index and frames back (`read_index`, `read_frame`), and
 names its files (`owns`: what `lisse run` may clear from an old run folder).
 
@@ -55,7 +57,9 @@ class VtuFrames(_Frames):
 
     def write(self, out: Path, k: int, t: float, points, data) -> dict:
         file = self.file(k)
-        vtk.write_vtu(out / file, points, data)
+        whole = slice(None)  # a VTU file is built in memory: every field made at once
+        made = {name: a(whole) if callable(a) else a for name, a in data.items()}
+        vtk.write_vtu(out / file, points(whole) if callable(points) else points, made)
         return {"t": float(t), "file": file}
 
     def write_index(self, out: Path, entries: list[dict]) -> None:

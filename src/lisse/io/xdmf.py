@@ -37,35 +37,73 @@ _XDMF_TYPES = {np.dtype("float64"): ("Float", "8"), np.dtype("float32"): ("Float
                np.dtype("uint8"): ("UChar", "1")}
 
 
-def write_frame(path, points: np.ndarray, point_data: dict[str, np.ndarray], level: int = 1) -> dict:
+BLOCK = 16 * CHUNK  # rows of a field made and written at a time (1 M particles)
+
+
+class Rows:
+    """A frame field made on demand: `rows(sl)` makes the rows of the slice sl; `n` rows in all."""
+
+    def __init__(self, n: int, make):
+        self.n, self.make = int(n), make
+
+    def __call__(self, sl: slice) -> np.ndarray:
+        return self.make(sl)
+
+
+def _rows(a) -> Rows:
+    """A field as Rows: an array, or Rows as given."""
+    if isinstance(a, Rows):
+        return a
+    a = np.asarray(a)
+    return Rows(a.shape[0], lambda sl: a[sl])
+
+
+def write_frame(path, points, point_data: dict, level: int = 1) -> dict:
     """Write one frame (points (n x dim), point data) to the HDF5 file `path` atomically; level
-    is the deflate level (0: no compression). Returns what the index needs: {"n": n, "fields":
-    {name: [dtype, components]}}."""
-    n = int(points.shape[0])
-    pts = np.zeros((n, 3))
-    pts[:, : points.shape[1]] = points
+    is the deflate level (0: no compression). The points and each field are arrays or Rows: a
+    field is made and written BLOCK rows at a time, so a frame of a large run holds one block's
+    copy at a time. Returns what the index needs: {"n": n, "fields": {name: [dtype, components]}}."""
+    pts = _rows(points)
+    n = pts.n
     opts = {"shuffle": True, "compression": "gzip", "compression_opts": int(level)} if level > 0 and n else {}
+
+    def padded(sl):
+        block = pts(sl)
+        out = np.zeros((block.shape[0], 3))
+        out[:, : block.shape[1]] = block
+        return out
+
     fields = {}
     with replacing(path) as tmp, h5py.File(tmp, "w") as f:
         f.attrs["format"] = "lisse-frame-1"
-        _dataset(f, "points", pts, opts)
-        _dataset(f, "connectivity", np.arange(n, dtype=np.int32).reshape(n, 1), opts)
+        _dataset(f, "points", padded, n, opts)
+        _dataset(f, "connectivity", lambda sl: np.arange(n, dtype=np.int32)[sl].reshape(-1, 1), n, opts)
         for name, a in point_data.items():
-            a = np.ascontiguousarray(a)
-            if a.dtype not in _XDMF_TYPES:
-                raise TypeError(f"frame field {name!r}: dtype {a.dtype} cannot be written "
-                                f"(allowed: {', '.join(str(t) for t in _XDMF_TYPES)})")
-            _dataset(f, name, a, opts)
-            fields[name] = [str(a.dtype), 1 if a.ndim == 1 else int(a.shape[1])]
+            rows = _rows(a)
+            if rows.n != n:
+                raise ValueError(f"frame field {name!r}: {rows.n} rows for {n} points")
+            dtype, cols = _dataset(f, name, rows, n, opts)
+            fields[name] = [str(dtype), cols]
     return {"n": n, "fields": fields}
 
 
-def _dataset(f, name: str, a: np.ndarray, opts: dict) -> None:
-    if opts:
-        chunks = (min(CHUNK, a.shape[0]),) + a.shape[1:]
-        f.create_dataset(name, data=a, **{**opts, "chunks": chunks})
-    else:
-        f.create_dataset(name, data=a)
+def _dataset(f, name: str, rows, n: int, opts: dict):
+    """Write the field `rows` (a callable of a slice) as dataset `name` of n rows, BLOCK rows at
+    a time; returns (dtype, components)."""
+    first = np.ascontiguousarray(rows(slice(0, min(n, BLOCK))))
+    if first.dtype not in _XDMF_TYPES:
+        raise TypeError(f"frame field {name!r}: dtype {first.dtype} cannot be written "
+                        f"(allowed: {', '.join(str(t) for t in _XDMF_TYPES)})")
+    shape = (n,) + first.shape[1:]
+    kw = {**opts, "chunks": (min(CHUNK, n),) + first.shape[1:]} if opts else {}
+    d = f.create_dataset(name, shape=shape, dtype=first.dtype, **kw)
+    d[: first.shape[0]] = first
+    for lo in range(first.shape[0], n, BLOCK):
+        block = np.ascontiguousarray(rows(slice(lo, min(n, lo + BLOCK))))
+        if block.shape[1:] != first.shape[1:] or block.dtype != first.dtype:
+            raise ValueError(f"frame field {name!r}: rows {lo}.. differ in shape or type from the first")
+        d[lo: lo + block.shape[0]] = block
+    return first.dtype, 1 if first.ndim == 1 else int(first.shape[1])
 
 
 def _item(file: str, name: str, dims: str, dtype: str) -> str:
