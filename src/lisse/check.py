@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .memory import FIXED, run_bytes
-from .neighbours import neighbour_lists
+from .neighbours import neighbour_counts, neighbour_lists
 from .geometry import Tank
 from .kernels import get_kernel
 from .particles import FLUID
@@ -60,8 +60,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     need = MIN_NEIGHBOURS[dim]
     r.numbers["bulk_neighbours"] = nb
     system.sort()
-    offs, nbrs = neighbour_lists(system.cell_list, ps.x, get_kernel(case.kernel).radius(case.h))
-    counts = np.diff(offs)[ps.kind == FLUID] + 1
+    counts = neighbour_counts(system.cell_list, ps.x, get_kernel(case.kernel).radius(case.h))[ps.kind == FLUID] + 1
     r.lines.append(f"neighbours in the support: {nb} in the bulk (self included; the rule asks >= {need} in "
                    f"{dim}D), median {int(np.median(counts)) if len(counts) else 0} over fluid particles")
     if nb < need:

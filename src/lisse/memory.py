@@ -7,9 +7,12 @@ a sort needs (one per kind of array, particles.py) if none was made yet, plus TR
 particle for the temporaries of a step (probes, list builds) and FIXED bytes for Python, NumPy,
 h5py and the loaded compiled loops.
 
-TRANSIENT and FIXED were fitted to the peak resident memory of the first steps of `dam-break-3d`
-(WCSPH, 2 threads) at 66 k and 337 k particles (231 and 536 MiB; the estimate 238 and 523), and
-checked at 21.6 k and 177 k (measured 183 and 375 MiB, estimated 192 and 352: within 6 %).
+TRANSIENT and FIXED were fitted to the peak resident memory of `lisse run dam-break-3d` (WCSPH,
+2 threads, a few steps, its frames, probes and checkpoint, the pre-flight check included) at
+66 k, 10^6 and 4 x 10^6 particles: 233, 883 and 2,311 MiB measured, 253, 875 and 2,365 MiB
+estimated (within 9 %); single precision at 4 x 10^6: 2,134 measured, 2,120 estimated. (Fitted
+before the frames were made a block at a time and the pre-flight check stopped listing pairs,
+TRANSIENT was 150 and FIXED 170 MiB: 20 % over at 4 x 10^6 after those changes.)
 Units: bytes.
 """
 from __future__ import annotations
@@ -18,8 +21,8 @@ import numpy as np
 
 from .backends.cpu import keeps_good_copy
 
-TRANSIENT = 150  # bytes a particle of temporaries, at a step's largest
-FIXED = 170 * 2**20  # Python, NumPy, h5py and the compiled loops (3D WCSPH loaded)
+TRANSIENT = 30  # bytes a particle of temporaries, at a step's largest
+FIXED = 195 * 2**20  # Python, NumPy, h5py and the compiled loops (3D WCSPH loaded)
 
 
 def held_arrays(root, depth: int = 6) -> dict[int, np.ndarray]:

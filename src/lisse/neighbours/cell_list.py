@@ -196,6 +196,15 @@ def _list_pairs(x, cells, start, nx, ny, dim, reach, r2max, offs, nbrs):
                         k += 1
 
 
+def neighbour_counts(cl: CellList, x_sorted: np.ndarray, radius: float) -> np.ndarray:
+    """The number of neighbours (r < radius, self excluded) of every particle of the sorted
+    positions, without listing them (the list of every pair, both ways, is 8 bytes a pair)."""
+    counts = np.zeros(x_sorted.shape[0], dtype=np.int64)
+    cells, start, nx, ny, dim, reach = cl.args
+    _count_pairs(x_sorted, cells, start, nx, ny, dim, reach, radius * radius, counts)
+    return counts
+
+
 def neighbour_lists(cl: CellList, x_sorted: np.ndarray, radius: float):
     """Neighbours (r < radius, self excluded) of every particle of the sorted positions, as
     CSR arrays (offsets, indices); a building block for probes, checks and tests."""

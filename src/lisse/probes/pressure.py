@@ -16,6 +16,9 @@ walls), or the fluid's images for mirror walls, which follow the fluid's own, ir
 On a lattice with w a whole number of spacings the sum is the exact face average. This reads
 rho0 g H in a still tank whatever gap the fluid keeps from the wall. Place the gauge at least
 2h from any other wall: near a corner the wall particles of both walls share the load.
+The gauge's arithmetic runs on the wall particles within a box around `at` only (found by a
+compiled pass, `_near`), not on arrays the size of the particle set: in a 3D run of 4 x 10^6
+particles the whole-set temporaries of eight gauges were the largest memory of a step.
 Units: Pa.
 """
 from __future__ import annotations
@@ -23,6 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .base import Probe
 from .wall_force import wall_forces
@@ -36,6 +40,22 @@ def _wall_basis(n: np.ndarray, dim: int) -> np.ndarray:
     t1 = np.cross(n, a)
     t1 /= np.linalg.norm(t1)
     return np.array([t1, np.cross(n, t1)])
+
+
+@njit(cache=True)
+def _near(x, kind, x0, r):
+    """Indices of the wall particles (kind != 0) within r of x0 along every axis, in order."""
+    n = 0
+    for i in range(x.shape[0]):
+        if kind[i] != 0 and abs(x[i, 0] - x0[0]) <= r and abs(x[i, 1] - x0[1]) <= r and abs(x[i, 2] - x0[2]) <= r:
+            n += 1
+    out = np.empty(n, dtype=np.int64)
+    k = 0
+    for i in range(x.shape[0]):
+        if kind[i] != 0 and abs(x[i, 0] - x0[0]) <= r and abs(x[i, 1] - x0[1]) <= r and abs(x[i, 2] - x0[2]) <= r:
+            out[k] = i
+            k += 1
+    return out
 
 
 @dataclass
@@ -56,19 +76,21 @@ class WallPressure(Probe):
         width = self.width or 4.0 * system.case.h
         view = system.wall_view()  # the particles, and the fluid's images where walls are mirrors
         ps = view[0]
-        rel = ps.x - x0
+        depth = system.scheme.radius + system.dp
+        cand = _near(ps.x, ps.kind, x0, depth + 0.5 * width * np.sqrt(dim - 1.0) if dim > 1 else depth)
+        rel = ps.x[cand] - x0
         normal_dist = rel @ n
         tangential = rel - np.outer(normal_dist, n)
         tol = 1e-6 * system.dp  # repulsive wall particles lie on the surface itself
-        behind = (ps.kind != 0) & (normal_dist < tol) & (normal_dist > -system.scheme.radius - system.dp)
+        behind = (normal_dist < tol) & (normal_dist > -depth)
         phi = np.where(behind, 1.0, 0.0)
         if dim > 1:
             t = tangential @ _wall_basis(n, dim).T  # offsets along the wall, (N, dim - 1)
             inside = np.all(np.abs(t) < 0.5 * width, axis=1)
             phi = np.where(behind & inside, np.prod(1.0 + np.cos(2.0 * np.pi * t / width), axis=1), 0.0)
             phi /= width ** (dim - 1)
-        sel = np.nonzero(phi > 0)[0]
-        if len(sel) == 0:
+        keep = np.nonzero(phi > 0)[0]
+        if len(keep) == 0:
             return float("nan")
-        force = wall_forces(system, sel, view)
-        return float(-(phi[sel] @ (force @ n)))
+        force = wall_forces(system, cand[keep], view)
+        return float(-(phi[keep] @ (force @ n)))

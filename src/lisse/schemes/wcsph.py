@@ -667,8 +667,11 @@ class WCSPH(Scheme):
         `view` with pressures p [Pa]: the counterpart of the pressure, artificial-viscosity and
         repulsive pair terms (the laminar term left out), summed by wall_forces_loop."""
         cells, start, nx, ny, dim, reach = cl.args
-        P = packed_rows(view.n)
-        particle_terms(view.x, view.v, p, view.rho, view.mass, P, (0.0, 0.0, 0.0))
+        if self._n == view.n:  # the rates' rows, packed anew (the next rates pack them again): no copy
+            P, origin = self.packed, self.origin
+        else:  # an image set (mirror walls)
+            P, origin = packed_rows(view.n, self._packed_dtype), self.origin
+        particle_terms(view.x, view.v, p, view.rho, view.mass, P, origin)
         rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
                          self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
