@@ -53,18 +53,23 @@ _FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': N
 
 
 # Columns of the packed rows the pair loops read (particle_terms): in 1D and 2D a neighbour's
-# values lie in one 64-byte cache line (the rows are 128 bytes, aligned), in 3D in two.
+# values lie in one 64-byte cache line (the rows are 128 bytes, aligned). In 3D (double) the rows
+# end after V2: 80 bytes, which span two lines wherever they start (as the 128-byte rows did)
+# and take 48 bytes a particle fewer; the 3D dam break ran in 0.96 x the time at 66 k particles
+# and 0.93 x at 10^6 (paired, 2 threads) against 128-byte rows. Float32 rows keep 16 columns:
+# 64 bytes, one line.
 X0, X1, V0, V1, RHO, PR, M, VOL, X2, V2 = range(10)
 PACKED = 16
+PACKED_3D = 10
 
 
-def packed_rows(n: int, dtype=np.float64) -> np.ndarray:
-    """An (n, PACKED) float array (float64: 128-byte rows; float32: 64-byte rows, one cache line
-    in 3D too) whose rows start on 64-byte boundaries."""
+def packed_rows(n: int, dtype=np.float64, columns: int = PACKED) -> np.ndarray:
+    """An (n, columns) float array whose first row starts on a 64-byte boundary (with PACKED
+    columns, float64: 128-byte rows, each on a boundary)."""
     size = np.dtype(dtype).itemsize
-    buf = np.zeros(n * PACKED + 64 // size, dtype=dtype)
+    buf = np.zeros(n * columns + 64 // size, dtype=dtype)
     k = (-buf.ctypes.data % 64) // size
-    return buf[k: k + n * PACKED].reshape(n, PACKED)
+    return buf[k: k + n * columns].reshape(n, columns)
 
 
 @njit(cache=True, inline="always")
@@ -486,6 +491,7 @@ class WCSPH(Scheme):
         self._sigma = self.kernel.sigma_d(self.dim)
         self._n = -1
         self._packed_dtype = np.float32 if self.precision == "single" else np.float64
+        self._columns = PACKED_3D if (self.dim == 3 and self.precision == "double") else PACKED
         self.origin = (0.0, 0.0, 0.0)  # what the packed positions are taken from (single: the domain's centre, setup)
         self.no_rep = np.zeros(0, dtype=np.int8)  # no particle repels (no repulsive walls)
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
@@ -560,7 +566,7 @@ class WCSPH(Scheme):
             self.acc = self.work[:, 0:3]
             self.drho = self.work[:, 3]
             self.mu_max = self.work[:, 5]
-            self.packed = packed_rows(n, self._packed_dtype)  # what the pair loops read of each particle
+            self.packed = packed_rows(n, self._packed_dtype, self._columns)
             self.vw = None  # the walls' no-slip velocities, made at the first rates that need them
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
             self._n = n
@@ -670,7 +676,7 @@ class WCSPH(Scheme):
         if self._n == view.n:  # the rates' rows, packed anew (the next rates pack them again): no copy
             P, origin = self.packed, self.origin
         else:  # an image set (mirror walls)
-            P, origin = packed_rows(view.n, self._packed_dtype), self.origin
+            P, origin = packed_rows(view.n, self._packed_dtype, self._columns), self.origin
         particle_terms(view.x, view.v, p, view.rho, view.mass, P, origin)
         rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
