@@ -30,6 +30,9 @@ def _gather_2d(src, order, dst):
             dst[k, d] = src[order[k], d]
 
 
+ID_TYPE = np.int32  # creation numbers: up to 2^31 particles, 4 bytes a particle (and 4 for the sort's spare)
+
+
 class ParticleSet:
     """Named per-particle arrays with the same first dimension.
 
@@ -50,7 +53,7 @@ class ParticleSet:
             "rho": np.asarray(rho, dtype=float).copy(),
             "mass": np.asarray(mass, dtype=float).copy(),
             "kind": np.asarray(kind, dtype=np.int8).copy(),
-            "id": np.arange(n, dtype=np.int64) if ids is None else np.asarray(ids, dtype=np.int64).copy(),
+            "id": np.arange(n, dtype=ID_TYPE) if ids is None else np.asarray(ids, dtype=ID_TYPE).copy(),
         }
         self._spare: dict[str, np.ndarray] = {}
 

@@ -37,7 +37,7 @@ _XDMF_TYPES = {np.dtype("float64"): ("Float", "8"), np.dtype("float32"): ("Float
                np.dtype("uint8"): ("UChar", "1")}
 
 
-BLOCK = 16 * CHUNK  # rows of a field made and written at a time (1 M particles)
+BLOCK = 4 * CHUNK  # rows of a field made and written at a time (256 k particles)
 
 
 class Rows:
