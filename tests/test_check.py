@@ -62,3 +62,15 @@ def test_thin_tank_walls_are_refused():
     assert any("thinner than the kernel support" in p for p in r.problems), r.problems
     thick = report(case.with_overrides(walls=(type(case.walls[0].body)((0.0, 0.0), (1.0, 1.0), 4),)))
     assert thick.ok
+
+
+def test_the_time_estimate_counts_whole_steps_frames_and_probes():
+    """With timing, the check runs whole steps of the time loop on its own simulation (which
+    advances) and adds the frames' and the probes' time to the steps'."""
+    sim = Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=0.5))
+    r = preflight(sim.system)
+    n = sim.system.particles.n
+    steps_s = r.numbers["us_per_particle_step"] * 1e-6 * n * r.numbers["steps"]
+    assert r.numbers["run_s"] > steps_s > 0
+    assert sim.system.pairs.builds >= 2  # the steps and the timed list build ran
+    assert "s a frame" in r.text() and "s a probe sample" in r.text()

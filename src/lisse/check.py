@@ -5,8 +5,9 @@ bulk (self included), against the minimum-resolution rule of 5 / 21 / 57 in 1D /
 particles closer than half a spacing (overlaps, e.g. fluid placed on walls); fluid outside the
 domain or inside a wall; the Mach number of the expected largest speed (sqrt(2 g H) for a
 collapsing column, or the largest initial speed) against c0, which must stay <= 0.1 for the
-density to vary by about 1 %; and the expected time step, number of steps, run time (from the
-throughput measured on this case, on this machine) and memory.
+density to vary by about 1 %; and the expected time step, number of steps, run time (from whole
+steps of the time loop timed on this case, on this machine: with `time_it` the check's system
+advances by a few steps, so give it a simulation made for the check) and memory.
 """
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ from .particles import FLUID
 from .system import System
 
 MIN_NEIGHBOURS = {1: 5, 2: 21, 3: 57}
+BUILD_EVERY = 5  # steps between Verlet list builds in a moving flow (the dam breaks: 4 to 6)
 MAX_MACH = 0.1
 
 
@@ -111,21 +113,96 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     r.numbers.update(dt=dt, steps=steps)
     r.lines.append(f"time step about {dt:.3g} s -> about {steps} steps for t_end = {case.t_end:g} s")
     if time_it and ps.n:
-        system.scheme.rates(ps, system.cell_list)  # compile / load from cache
-        k = max(1, min(20, int(2e6 / ps.n)))
-        t0 = time.perf_counter()
-        for _ in range(k):
-            system.rates(0.0)
-        us = (time.perf_counter() - t0) / k / ps.n * 1e6 * evaluations_per_step
-        est = us * 1e-6 * ps.n * steps
+        us = _time_steps(system) if system.scheme.integrator is not None else None
+        if us is None:  # a system without its time stepping set up (no Simulation): the rates alone
+            system.scheme.rates(ps, system.cell_list)  # compile / load from cache
+            k = max(1, min(20, int(2e6 / ps.n)))
+            t0 = time.perf_counter()
+            for _ in range(k):
+                system.rates(0.0)
+            us = (time.perf_counter() - t0) / k / ps.n * 1e6 * evaluations_per_step
+        frames_s = (case.frames + 2) * _time_frame(system)  # the frames over the run, the first and last
+        samples = case.t_end / (case.probe_every or case.t_end / 300.0) + 1
+        probes_s = samples * _time_probes(system)
+        est = us * 1e-6 * ps.n * steps + frames_s + probes_s
         r.numbers.update(us_per_particle_step=us, run_s=est)
-        r.lines.append(f"measured here: {us:.3g} us per particle-step -> about {_duration(est)} of run time")
+        r.lines.append(f"measured here: {us:.3g} us per particle-step, {frames_s / (case.frames + 2):.2g} s a frame, "
+                       f"{probes_s / samples:.2g} s a probe sample -> about {_duration(est)} of run time")
     mem = run_bytes(system)  # after the timing: with the scheme's work arrays and the neighbour list
     r.numbers.update(memory_bytes=mem + FIXED)
     r.lines.append(f"memory: about {(mem + FIXED) / 2**20:.0f} MiB at its largest ({mem / max(ps.n, 1):.0f} bytes a "
                    f"particle{'' if time_it else ' without the work arrays'}, and {FIXED / 2**20:.0f} MiB for Python "
                    "and the compiled loops)")
     return r
+
+
+def _time_steps(system) -> float:
+    """Microseconds a particle-step of whole steps of the time loop (the scheme's step with its
+    kicks and list builds, the domain check, the health check), after one untimed step that
+    compiles: 3 to 20 steps, about 2 x 10^6 particle-steps. Timing the rates alone left out a
+    third to a half of a small 3D run's time (dam-break-3d at 21,612 particles: 13 s estimated,
+    27.7 s run). A few steps from rest seldom rebuild the Verlet list, which a moving flow does
+    every 4 to 6 steps (neighbours/verlet_list.py): the time of a build over BUILD_EVERY is
+    added. The system advances by these steps: a check's own simulation, not the run's."""
+    bounds = system.density_bounds()
+    t = 0.0
+
+    def one():
+        nonlocal t
+        system.begin_step()
+        dt = system.scheme.step(system, t, system.case.t_end)
+        system.end_step(dt)
+        system.backend.health(system.particles, bounds)
+        t += dt
+
+    one()
+    n = max(system.particles.n, 1)
+    k = max(3, min(20, int(2e6 / n)))
+    t0 = time.perf_counter()
+    for _ in range(k):
+        one()
+    us = (time.perf_counter() - t0) / k / n * 1e6
+    if system.pairs is not None:  # steps from rest build the list rarely; a moving flow every BUILD_EVERY
+        m = max(1, min(5, int(2e6 / n)))
+        t0 = time.perf_counter()
+        for _ in range(m):
+            system._build_pairs()
+        us += (time.perf_counter() - t0) / m / n * 1e6 / BUILD_EVERY
+    return us
+
+
+def _time_probes(system) -> float:
+    """Seconds of one sample of the case's probes, as a run takes it (ProbeRecorder.sample),
+    after one untimed sample that loads their compiled loops."""
+    for _ in range(2):
+        t0 = time.perf_counter()
+        system.refresh()
+        system.note_wall_crossings()
+        for probe in system.case.probes:
+            probe.sample(system)
+    return time.perf_counter() - t0
+
+
+def _time_frame(system) -> float:
+    """Seconds to write one frame of the system as a run does (its format, fields, precision),
+    into a folder that is removed after."""
+    import tempfile
+    from pathlib import Path
+
+    from .callbacks import FrameWriter
+
+    c = system.case
+
+    class _Sim:  # what FrameWriter.write reads of a simulation
+        t = 0.0
+
+    _Sim.system = system
+    with tempfile.TemporaryDirectory() as d:
+        w = FrameWriter(Path(d), max(c.frames, 1), c.t_end, c.frame_format, c.frame_fields, c.frame_precision,
+                        c.frame_compression)
+        t0 = time.perf_counter()
+        w.write(_Sim)
+        return time.perf_counter() - t0
 
 
 def _duration(s: float) -> str:
