@@ -188,20 +188,16 @@ def _time_frame(system) -> float:
     into a folder that is removed after."""
     import tempfile
     from pathlib import Path
+    from types import SimpleNamespace
 
     from .callbacks import FrameWriter
 
     c = system.case
-
-    class _Sim:  # what FrameWriter.write reads of a simulation
-        t = 0.0
-
-    _Sim.system = system
     with tempfile.TemporaryDirectory() as d:
         w = FrameWriter(Path(d), max(c.frames, 1), c.t_end, c.frame_format, c.frame_fields, c.frame_precision,
                         c.frame_compression)
         t0 = time.perf_counter()
-        w.write(_Sim)
+        w.write(SimpleNamespace(system=system, t=0.0))  # what FrameWriter.write reads of a simulation
         return time.perf_counter() - t0
 
 

@@ -300,7 +300,6 @@ class System:
         source particle's values, images.restrict keeps the particles' rows; without, the set is
         the particles themselves and images is None."""
         ps = self.particles
-        names = tuple(f for f in names if f in ps.fields)  # the no-slip offsets only where the scheme reads them
         images = self.images
         if images is None:
             self.sort()

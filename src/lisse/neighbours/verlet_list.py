@@ -245,8 +245,7 @@ class VerletList:
             self._ahead = np.empty(n, dtype=np.int32)
         counts, offs, ahead = self.counts, self.offs, self._ahead
         self._built_on = None  # the list is being rebuilt: it holds for no positions until done
-        longest = max(self.longest, 1)
-        room = int(ROOM * longest) + ROOM_EXTRA
+        room = int(ROOM * max(self.longest, 1)) + ROOM_EXTRA
         i0 = 0
         while i0 < n:
             i1 = min(n, i0 + CHUNK)
@@ -258,7 +257,6 @@ class VerletList:
                 self.overflows += 1
                 room = int(ROOM * top) + ROOM_EXTRA
                 continue
-            longest = max(longest, top)
             _encoded_lengths(self._scratch, room, counts, i0, i1, offs)
             rows = offs[i0 + 1: i1 + 1]
             np.cumsum(rows, out=rows)

@@ -15,33 +15,33 @@ import numpy as np
 from numba import njit, prange
 
 
+@njit(cache=True, inline="always")
+def tait_p(rho_i, rho0, b, gamma, pb):
+    """The Tait pressure [Pa] of density rho_i: B ((rho / rho0)^gamma - 1) + p_b, without pow for
+    the usual gamma = 7 (r^7 = (r^3)^2 r). The one expression tait_state, tait_pressure and
+    schemes/wcsph.tait_particle_terms share, so their pressures have the same bits."""
+    r = rho_i / rho0
+    if gamma == 7.0:
+        r3 = r * r * r
+        return b * (r3 * r3 * r - 1.0) + pb
+    return b * (r**gamma - 1.0) + pb
+
+
 @njit(cache=True, parallel=True)
 def tait_state(rho, rho0, b, gamma, c0, pb, p, c):
     """Pressure p and sound speed c of every particle from its density (Tait)."""
     half = 0.5 * (gamma - 1.0)
-    if gamma == 7.0:  # the usual exponent, without pow: r^7 = (r^3)^2 r, c ~ r^3
-        for i in prange(rho.shape[0]):
-            r = rho[i] / rho0
-            r3 = r * r * r
-            p[i] = b * (r3 * r3 * r - 1.0) + pb
-            c[i] = c0 * r3
-        return
     for i in prange(rho.shape[0]):
+        p[i] = tait_p(rho[i], rho0, b, gamma, pb)
         r = rho[i] / rho0
-        p[i] = b * (r**gamma - 1.0) + pb
-        c[i] = c0 * r**half
+        c[i] = c0 * (r * r * r) if gamma == 7.0 else c0 * r**half
 
 
 @njit(cache=True, parallel=True)
 def tait_pressure(rho, rho0, b, gamma, pb, p):
-    """Pressure p of every particle from its density (Tait), the same bits as tait_state's."""
+    """Pressure p of every particle from its density (Tait)."""
     for i in prange(rho.shape[0]):
-        r = rho[i] / rho0
-        if gamma == 7.0:
-            r3 = r * r * r
-            p[i] = b * (r3 * r3 * r - 1.0) + pb
-        else:
-            p[i] = b * (r**gamma - 1.0) + pb
+        p[i] = tait_p(rho[i], rho0, b, gamma, pb)
 
 
 @dataclass(frozen=True)

@@ -17,8 +17,8 @@ On a lattice with w a whole number of spacings the sum is the exact face average
 rho0 g H in a still tank whatever gap the fluid keeps from the wall. Place the gauge at least
 2h from any other wall: near a corner the wall particles of both walls share the load.
 The gauge's arithmetic runs on the wall particles within a box around `at` only (found by a
-compiled pass, `_near`), not on arrays the size of the particle set: in a 3D run of 4 x 10^6
-particles the whole-set temporaries of eight gauges were the largest memory of a step.
+compiled pass, `_near`), not on arrays the size of the particle set (positions relative to the
+gauge, their tangential parts, the window: about 150 bytes a particle at each sample).
 Units: Pa.
 """
 from __future__ import annotations

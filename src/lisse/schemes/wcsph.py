@@ -44,7 +44,7 @@ from ..neighbours.cell_list import CellList, offsets, row_range
 from ..neighbours.verlet_list import next_neighbour
 from ..physics.density import Continuity, Summation, summation_density
 from ..physics.diffusion import DeltaSPH
-from ..physics.eos import Tait
+from ..physics.eos import Tait, tait_p
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 from ..row_ranges import ROWS, serial_rows
 from .base import Scheme, register_scheme
@@ -105,12 +105,7 @@ def tait_particle_terms(x, v, rho, mass, rho0, b, gamma, pb, p, P, origin):
     host costs as much as the loop's work (a launch waits for a free core). Same arithmetic as
     the two passes, so the same bits. (The sound speeds are not kept: the pair terms take c0.)"""
     for i in prange(rho.shape[0]):
-        r = rho[i] / rho0
-        if gamma == 7.0:
-            r3 = r * r * r
-            p[i] = b * (r3 * r3 * r - 1.0) + pb
-        else:
-            p[i] = b * (r**gamma - 1.0) + pb
+        p[i] = tait_p(rho[i], rho0, b, gamma, pb)
         _pack_row(i, x, v, p, rho, mass, P, origin)
 
 
@@ -319,7 +314,7 @@ def wcsph_rates(P, kind, cells, start, nx, ny, dtag, reach, ktag, prm, continuit
 
 
 @njit(**_BLOCK)
-def _listed_block(lo, hi, P, kind, vw, rep, offs, counts, nbrs, work, spill, n_spill, dtag, ktag, prm):
+def _listed_block(lo, hi, P, kind, vw, rep, offs, nbrs, work, spill, n_spill, dtag, ktag, prm):
     """Add the terms of the pairs listed in rows lo .. hi - 1 to both particles' sums: to work for
     particles below hi, to spill (row j - hi, the first n_spill rows zeroed first) for those
     after the block."""
@@ -375,7 +370,7 @@ def _finish_block(b, bounds, spill_len, spill, work, kind, prm, continuity_fluid
 
 
 @njit(cache=True, parallel=True)
-def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spill, dtag, ktag, prm, continuity_fluid,
+def wcsph_rates_listed(P, kind, offs, nbrs, bounds, spill_len, work, spill, dtag, ktag, prm, continuity_fluid,
                        vw, rep, acc, drho, mu_max):
     """wcsph_rates over the pairs of a Verlet list that holds each pair once
     (neighbours/verlet_list.py: row i is nbrs[offs[i]:offs[i + 1]], every j > i, read by
@@ -391,7 +386,7 @@ def wcsph_rates_listed(P, kind, offs, counts, nbrs, bounds, spill_len, work, spi
     same as over cell rows up to rounding."""
     nb = bounds.shape[0] - 1
     for b in prange(nb):
-        _listed_block(bounds[b], bounds[b + 1], P, kind, vw, rep, offs, counts, nbrs, work, spill[b], spill_len[b],
+        _listed_block(bounds[b], bounds[b + 1], P, kind, vw, rep, offs, nbrs, work, spill[b], spill_len[b],
                       dtag, ktag, prm)
     mu_all = 0.0
     a2_all = 0.0
@@ -497,6 +492,8 @@ class WCSPH(Scheme):
         self.writes = ("rho",) if isinstance(self.density, Summation) else ()  # fields `rates` recomputes
         for t in self.treatments:
             self.reads = self.reads + tuple(r for r in t.reads if r not in self.reads)
+        if not self.needs_mirror:  # the no-slip offsets are made only where the rates read them
+            self.reads = tuple(r for r in self.reads if r != "mirror")
         self._prm = {}  # the PairConstants, by (k_rep, inv_hr, laminar): they do not change during a run
         # the treatments with a pass between the equation of state and the pair terms (ghost walls)
         self._pressure_passes = tuple(t for t in self.treatments if t.changes_pressures)
@@ -637,7 +634,7 @@ class WCSPH(Scheme):
             nb, d = vl.bounds.shape[0] - 1, int(vl.spill.max(initial=1))
             if self.spill.shape[0] != nb or self.spill.shape[1] < d:
                 self.spill = np.zeros((nb, int(1.2 * d) + 1, 6))  # room to grow between builds
-            self._largest = wcsph_rates_listed(self.packed, ps.kind, vl.offs, vl.counts, vl.nbrs, vl.bounds, vl.spill,
+            self._largest = wcsph_rates_listed(self.packed, ps.kind, vl.offs, vl.nbrs, vl.bounds, vl.spill,
                                                self.work, self.spill, dtag, self._ktag, prm, continuity, vw, rep,
                                                self.acc, self.drho, self.mu_max)
         else:
@@ -674,10 +671,10 @@ class WCSPH(Scheme):
         repulsive pair terms (the laminar term left out), summed by wall_forces_loop."""
         cells, start, nx, ny, dim, reach = cl.args
         if self._n == view.n:  # the rates' rows, packed anew (the next rates pack them again): no copy
-            P, origin = self.packed, self.origin
+            P = self.packed
         else:  # an image set (mirror walls)
-            P, origin = packed_rows(view.n, self._packed_dtype, self._columns), self.origin
-        particle_terms(view.x, view.v, p, view.rho, view.mass, P, origin)
+            P = packed_rows(view.n, self._packed_dtype, self._columns)
+        particle_terms(view.x, view.v, p, view.rho, view.mass, P, self.origin)
         rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
                          self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
