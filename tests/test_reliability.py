@@ -178,6 +178,7 @@ def test_existing_run_folder_is_not_overwritten(tmp_path):
     ("sod", dict(dp=0.0028, checkpoint_every=0.05), ("e", "h")),  # gas scheme: energy and adaptive h
     ("taylor-green", dict(dp=0.05, t_end=0.2, checkpoint_every=0.05), ()),  # periodic, transport velocity
     ("heat-1d", dict(checkpoint_every=1.0), ("T",)),  # conduction
+    ("floating-box", dict(dp=0.02, t_end=0.2, checkpoint_every=0.05, probe_every=0.01), ()),  # a rigid body
 ])
 def test_resume_is_bit_identical_for_every_scheme(tmp_path, name, overrides, extra, interrupt_at):
     case = lisse.builtin_case(name, **overrides)
@@ -190,3 +191,7 @@ def test_resume_is_bit_identical_for_every_scheme(tmp_path, name, overrides, ext
     assert_same_state(a, b)
     for k in extra:
         assert np.array_equal(a[0][k], b[0][k]), k
+    assert a[1]["bodies"] == b[1]["bodies"]  # the bodies' state (position, orientation, momenta, forces)
+    if a[1]["bodies"]:
+        ra, rb = lisse.load_run(out).bodies, lisse.load_run(tmp_path / "unbroken").bodies
+        assert set(rb["t"]) <= set(ra["t"]) and np.array_equal(ra["y"][np.isin(ra["t"], rb["t"])], rb["y"])

@@ -6,6 +6,7 @@
 """
 __version__ = "0.1.0"
 
+from .bodies import Body  # noqa: E402
 from .case import Case, CaseError, FluidBlock, Wall, load_case  # noqa: E402
 from .cases import BUILTIN, builtin_case  # noqa: E402
 from .io import load_run  # noqa: E402
@@ -17,5 +18,5 @@ def run(name: str, out=None, threads=None, progress=False, **overrides) -> Resul
     return Simulation(builtin_case(name, **overrides), threads=threads).run(out, progress=progress)
 
 
-__all__ = ["BUILTIN", "Case", "CaseError", "FluidBlock", "Result", "Simulation", "builtin_case", "load_case", "load_run",
+__all__ = ["BUILTIN", "Body", "Case", "CaseError", "FluidBlock", "Result", "Simulation", "builtin_case", "load_case", "load_run",
            "run", "Wall"]

@@ -85,6 +85,10 @@ class FrameWriter(Callback):
                 "pressure": lambda sl: p[order[sl]].astype(real),
                 "kind": lambda sl: ps.kind[order[sl]].astype(np.uint8),
                 "id": lambda sl: ps.id[order[sl]].astype(ids)}
+        if system.bodies is not None:  # which body a particle belongs to (-1: none)
+            first = system.bodies.first
+            data["body"] = lambda sl: np.where(ps.motion[order[sl]] >= first, ps.motion[order[sl]] - first,
+                                               -1).astype(np.int32)
         for f in system.scalars:  # temperature "T", specific internal energy "e"
             data[SCALAR_NAMES.get(f, f)] = lambda sl, f=f: ps.fields[f][order[sl]].astype(real)
         wanted = [k for k in data if not self.fields or k in self.fields]
@@ -122,12 +126,15 @@ class FrameWriter(Callback):
 
 
 class ProbeRecorder(Callback):
-    """Samples every probe of the case at a fixed interval of simulated time."""
+    """Samples every probe of the case at a fixed interval of simulated time, and the state of
+    each rigid body (bodies.csv: Bodies.COLUMNS, one row per body and sample)."""
 
     def __init__(self, probes, interval: float, out: Path | None):
         self.probes = list(probes)
         self.every = Every(interval)
         self.rows: list[list[float]] = []
+        self.body_rows: list[list[float]] = []
+        self._bodies = None
         self.out = Path(out) if out is not None else None
         self.io_s = 0.0
 
@@ -136,6 +143,9 @@ class ProbeRecorder(Callback):
         sim.system.refresh()
         sim.system.note_wall_crossings()
         self.rows.append([sim.t] + [p.sample(sim.system) for p in self.probes])
+        self._bodies = sim.system.bodies
+        if self._bodies is not None:
+            self.body_rows.extend(self._bodies.rows(sim.t))
         self.io_s += time.perf_counter() - t0
 
     def state(self) -> dict:
@@ -156,6 +166,8 @@ class ProbeRecorder(Callback):
     def save(self) -> None:
         if self.out is not None:
             write_probes_csv(self.out / "probes.csv", [p.name for p in self.probes], self.rows)
+            if self._bodies is not None:
+                write_probes_csv(self.out / "bodies.csv", list(self._bodies.COLUMNS), self.body_rows)
 
     def finish(self, sim) -> None:
         if self.rows[-1][0] < sim.t:

@@ -95,11 +95,14 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     if outside:
         r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
     inside = 0
-    for w in (wall.body for wall in case.walls):
+    for w in (wall.body for wall in case.solids):
         hit = w.penetrated(ps.x, dp) if isinstance(w, Tank) else w.contains(ps.x)
         inside += int(np.sum(hit & (ps.kind == FLUID)))
     if inside:
         r.problems.append(f"{inside} fluid particles lie inside a wall")
+
+    if system.bodies is not None:  # each rigid body's mass properties and draft (bodies/coupling.py)
+        r.lines += system.bodies.describe(system)
 
     # the scheme's speeds (a liquid's Mach number, a gas's sound speeds) and the step at rest
     h = case.h

@@ -109,6 +109,7 @@ class Simulation:
             "dt_min": self.dt_min if np.isfinite(self.dt_min) else None, "dt_max": self.dt_max,
             "integrator": self.scheme.state(), "n_escaped": s.n_escaped, "n_bounced": s.n_bounced,
             "loop_s": self.loop_s_before + self._loop_s_now,
+            "bodies": s.bodies.state() if s.bodies is not None else {},
             "callbacks": {type(cb).__name__: cb.state() for cb in self.callbacks},
         }
 
@@ -120,6 +121,8 @@ class Simulation:
         for cb in self.callbacks:
             if isinstance(cb, ProbeRecorder):
                 arrays["probe_rows"] = np.array(cb.rows, dtype=float).reshape(len(cb.rows), len(cb.probes) + 1)
+                if s.bodies is not None:
+                    arrays["body_rows"] = np.array(cb.body_rows, dtype=float).reshape(len(cb.body_rows), -1)
         return arrays
 
     def save_checkpoint(self, path) -> None:
@@ -152,12 +155,15 @@ class Simulation:
         s.escaped_ids = arrays["escaped_ids"].tolist()
         s.escapes = arrays["escapes"].tolist() if "escapes" in arrays else []
         s.crossed_ids = set(arrays["crossed_ids"].tolist())
+        if s.bodies is not None:
+            s.bodies.set_state(meta["bodies"])
         for cb in self.callbacks:
             st = meta["callbacks"].get(type(cb).__name__)
             if st is not None:
                 cb.set_state(st)
             if isinstance(cb, ProbeRecorder) and "probe_rows" in arrays:
                 cb.rows = [list(r) for r in arrays["probe_rows"]]
+                cb.body_rows = [list(r) for r in arrays.get("body_rows", np.zeros((0, 1)))]
 
     # -- the run ----------------------------------------------------------------------------
     def run(self, out: str | os.PathLike | None = None, progress: bool | None = None,
@@ -271,6 +277,8 @@ class Simulation:
             "escaped_how": dict(Counter(row[-1] for row in system.escape_rows())), "n_wall_crossings": len(system.crossed_ids),
             "n_mirror_bounces": system.n_bounced,
             "mass_error": float(abs(ps.mass.sum() - system.total_mass0) / system.total_mass0),
+            "n_bodies": len(system.bodies) if system.bodies is not None else 0,
+            "body_overlap_max_dp": system.bodies.deepest / case.dp if system.bodies is not None else 0.0,
             "threads": self.threads, "lisse_version": __version__,
         }
 

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 
 from .backends import CpuBackend
+from .bodies import Bodies, RigidMotion
+from .bodies.contact import Contact, damping_ratio
 from .boundaries import BOUNDARIES
 from .boundaries.dynamic import layers as wall_layers
 from .boundaries.no_slip import mirror_offsets
@@ -39,7 +41,7 @@ MAX_CELLS = 2e8
 def treatments_of(case: Case) -> list:
     """One object per wall treatment the case uses (registry order), each given its walls."""
     walls: dict[str, list] = {}
-    for k, w in enumerate(case.walls):
+    for k, w in enumerate(case.solids):
         walls.setdefault(w.boundary or case.boundary, []).append((k, w))
     return [cls(case, walls[name]) for name, cls in BOUNDARIES.items() if name in walls]
 
@@ -62,6 +64,12 @@ class System:
         self.summed_density = "rho" in self.scheme.writes
         # the least density of a wall particle after an update (dynamic walls: rho0), applied by the integrators
         self.wall_rho_floor = max([t.wall_density_floor() for t in self.treatments], default=-np.inf)
+        g3 = np.zeros(3)
+        g3[:dim] = case.gravity
+        self.bodies = self._bodies(g3) if case.bodies else None  # rigid bodies the flow moves (bodies/)
+        self._body_radius = [float(np.sqrt(np.sum((self.particles.x[self.particles.motion == self._first_body + k]
+                                                    - m.c0) ** 2, axis=1)).max()) + dp
+                             for k, m in enumerate(self.motions[self._first_body:])]  # bounding spheres [m]
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
@@ -109,7 +117,7 @@ class System:
         """Refuse, before allocating, a case whose particles or cells would not fit in memory."""
         case, dim, dp = self.case, self.dim, self.dp
         vol = sum(float(np.prod(np.subtract(b.shape.hi, b.shape.lo))) for b in case.fluids)
-        for w in (wall.body for wall in case.walls):
+        for w in (wall.body for wall in case.solids):
             if isinstance(w, Tank):
                 lo, hi = w.outer_bounds(dp, w.layers or self.layers, headroom=0.0)
                 vol += float(np.prod(hi - lo)) - float(np.prod(np.subtract(w.hi, w.lo)))
@@ -132,6 +140,8 @@ class System:
             rho_b = b.density if b.density is not None else case.rho0
             spacing = scheme.spacing(dp, rho_b)
             pts = b.shape.fill(spacing)
+            for body in case.bodies:  # a body displaces the fluid it is placed in
+                pts = pts[~body.shape.contains(pts)]
             if case.jitter > 0:
                 pts = pts + rng.uniform(-case.jitter, case.jitter, pts.shape) * spacing
             if len(pts) == 0:
@@ -160,8 +170,11 @@ class System:
         movers = [np.full(len(fluid_x), -1, dtype=np.int16)]
         flags = {t.flag: [np.zeros(len(fluid_x), dtype=np.int8)] for t in self.treatments if t.flag is not None}
         slips = [np.zeros(len(fluid_x), dtype=np.int8)]
-        self.motions = []  # prescribed wall motions; particle field "motion" indexes them
-        for k, wall in enumerate(case.walls):
+        self.motions = []  # prescribed wall motions, then the bodies'; particle field "motion" indexes them
+        self._motion_of = {}  # solid index -> its motion
+        self._first_body = sum(w.motion is not None for w in case.walls)
+        n_walls = len(case.walls)
+        for k, wall in enumerate(case.solids):
             w = wall.body
             treatment = self._treatment_of[k]
             pts = treatment.wall_points(w, dp, self.layers)
@@ -170,9 +183,17 @@ class System:
             slips.append(np.full(len(pts), wall.slip_model(case.viscosity) == "free-slip", dtype=np.int8))
             if scheme.needs_mirror:
                 mirrors.append(mirror_offsets(w, pts, fluid_x, self.scheme.radius))
-            movers.append(np.full(len(pts), len(self.motions) if wall.motion is not None else -1, dtype=np.int16))
-            if wall.motion is not None:
-                self.motions.append(wall.motion)
+            motion = wall.motion
+            if k >= n_walls:  # a rigid body: its motion from its particles at t = 0 (bodies/rigid_motion.py)
+                b = case.bodies[k - n_walls]
+                p3 = np.zeros((len(pts), 3))
+                p3[:, :dim] = pts
+                mass = b.mass if b.mass is not None else b.density * len(pts) * dp**dim
+                motion = RigidMotion(p3, dp, dim, mass, b.velocity, b.omega3(), b.fixed)
+            movers.append(np.full(len(pts), len(self.motions) if motion is not None else -1, dtype=np.int16))
+            if motion is not None:
+                self._motion_of[k] = motion
+                self.motions.append(motion)
             rho = np.full(len(pts), case.rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
@@ -204,15 +225,26 @@ class System:
             ps.add_field(flag, np.concatenate(parts))
         for t in self.treatments:
             t.add_fields(ps)
-        if case.viscosity == "laminar" and any(w.slip == "free-slip" for w in case.walls):
+        if case.viscosity == "laminar" and any(w.slip == "free-slip" for w in case.solids):
             ps.add_field("free_slip", np.concatenate(slips))  # walls without shear (boundaries/no_slip.py)
         if self.motions:  # moving walls: each particle's motion and its position at t = 0
             ps.add_field("motion", np.concatenate(movers))
             ps.add_field("body_x", ps.x.copy())
+            for k in range(self._first_body, len(self.motions)):  # bodies start with their velocity
+                sel = ps.motion == k
+                ps.v[sel, :dim] = self.motions[k].velocity(ps.body_x[sel])[:, :dim]
             if scheme.needs_mirror:
                 ps.add_field("body_mirror", ps.mirror.copy())
         scheme.init_fields(ps, np.concatenate(states))
         return ps
+
+    def _bodies(self, gravity) -> Bodies:
+        """The rigid bodies (bodies/coupling.py), with their contacts (bodies/contact.py)."""
+        first, case = self._first_body, self.case
+        masses = np.array([m.mass for m in self.motions[first:]])
+        zetas = np.array([damping_ratio(b.restitution) for b in case.bodies])
+        dt0 = case.cfl * case.h / case.sound_speed  # the acoustic step at rest
+        return Bodies(self.motions[first:], first, gravity, Contact(dt0, self.dp, masses, zetas, first))
 
     def _domain(self):
         dim = self.dim
@@ -280,6 +312,8 @@ class System:
             + (("free_slip",) if "free_slip" in ps.fields else ()))
         sync = images.sync if images is not None else None
         acc, drho = self.scheme.rates(view, cl, sync=sync)
+        if self.bodies is not None:  # the fluid's force on each body, from these rates
+            self.bodies.take_forces(self, view, cl)
         if images is None:
             restrict = _same
         else:
@@ -377,7 +411,9 @@ class System:
         if not self.motions:
             return
         wall_acc = ps.fields.get("wall_acc")  # walls whose pressure uses their acceleration (ghost walls)
-        for k, m in enumerate(self.motions):
+        if self.bodies is not None:  # every body's particles at once (bodies/coupling.py)
+            self.bodies.place(ps, wall_acc, ps.mirror if self.scheme.needs_mirror else None)
+        for k, m in enumerate(self.motions[: self._first_body]):
             sel = ps.motion == k
             X = ps.body_x[sel]
             ps.x[sel] = m.position(X, t)
@@ -388,20 +424,22 @@ class System:
                 ps.mirror[sel] = m.rotate_vectors(ps.body_mirror[sel], t)
 
     def to_wall_frame(self, k: int, x: np.ndarray) -> np.ndarray:
-        """Positions x in the frame of wall body k (its t = 0 position), now."""
-        m = self.case.walls[k].motion
+        """Positions x in the frame of solid k (a wall, or a body after the walls; its t = 0
+        position), now."""
+        m = self._motion_of.get(k)
         return x if m is None else m.to_body(x, self.t_now)
 
     def from_wall_frame(self, k: int, X: np.ndarray) -> np.ndarray:
-        """Points X fixed to wall body k (given at its t = 0 position), where they are now."""
-        m = self.case.walls[k].motion
+        """Points X fixed to solid k (given at its t = 0 position), where they are now."""
+        m = self._motion_of.get(k)
         return X if m is None else m.position(X, self.t_now)
 
     def wall_velocity(self, k: int, X: np.ndarray) -> np.ndarray:
-        """The velocity (n, 3) [m/s] of wall body k at points X given in its t = 0 frame, now."""
-        wall = self.case.walls[k]
-        if wall.motion is not None:
-            return wall.motion.velocity(X, self.t_now)
+        """The velocity (n, 3) [m/s] of solid k at points X given in its t = 0 frame, now."""
+        wall = self.case.solids[k]
+        m = self._motion_of.get(k)
+        if m is not None:
+            return m.velocity(X, self.t_now)
         v = np.zeros((len(X), 3))
         if wall.velocity:
             v[:, : self.dim] = wall.velocity
@@ -468,12 +506,20 @@ class System:
 
     def note_wall_crossings(self) -> None:
         ps = self.particles
-        fluid = ps.kind == FLUID
-        for k, w in enumerate(wall.body for wall in self.case.walls):
-            x = self.to_wall_frame(k, ps.x)
-            hit = fluid & (w.penetrated(x, self.dp) if isinstance(w, Tank) else w.contains(x))
+        fluid = np.flatnonzero(ps.kind == FLUID)
+        xf = ps.x[fluid]
+        n_walls = len(self.case.walls)
+        for k, w in enumerate(wall.body for wall in self.case.solids):
+            cand = fluid
+            x = xf
+            if k >= n_walls:  # a body: only the fluid within its bounding sphere
+                m = self._motion_of[k]
+                near = np.sum((xf - m.c) ** 2, axis=1) < self._body_radius[k - n_walls] ** 2
+                cand, x = fluid[near], xf[near]
+            x = self.to_wall_frame(k, x)
+            hit = w.penetrated(x, self.dp) if isinstance(w, Tank) else w.contains(x)
             if hit.any():
-                self.crossed_ids.update(int(i) for i in ps.id[hit])
+                self.crossed_ids.update(int(i) for i in ps.id[cand[hit]])
 
     def refresh(self) -> None:
         """Sort by cell and update pressures from densities, for probes and output."""

@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from lisse.validate.cases import CASES
+from lisse.validate.runner import CASES
 from lisse.validate.runner import validate
 
 

@@ -27,6 +27,8 @@ run meets it:
 - `constrain(system, t)`: after each drift and kick (reflections); returns the number of fluid
   particles it put back (mirror walls), else 0.
 - `describe(system)`: a few words for `lisse check`.
+- `carries_bodies`: a rigid body's particles may use this treatment (their force on the
+  fluid and back is the scheme's wall force: dynamic walls).
 """
 from __future__ import annotations
 
@@ -42,6 +44,7 @@ class WallTreatment:
     flag: str | None = None
     reads: tuple = ()
     makes_images = False
+    carries_bodies = False  # a rigid body (bodies/) may be made of its wall particles
 
     def __init__(self, case, walls):
         self.case = case

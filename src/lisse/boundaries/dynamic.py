@@ -25,6 +25,7 @@ class DynamicBoundary(WallTreatment):
     never below rho0."""
 
     name = "dynamic"
+    carries_bodies = True
 
     def wall_density_floor(self) -> float:
         """The least density [kg/m^3] of a wall particle after each update: rho0."""

@@ -85,6 +85,7 @@ class GhostWall(WallTreatment):
 
     name = "ghost"
     flag = "ghost"
+    carries_bodies = True  # a body's acceleration enters its wall pressure (RigidMotion.acceleration)
     reads = ("ghost", "wall_acc")
 
     def add_fields(self, ps) -> None:

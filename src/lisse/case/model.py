@@ -22,7 +22,7 @@ DENSITY_MODELS = ("continuity", "summation")
 VISCOSITY_MODELS = ("artificial", "laminar")
 SLIPS = ("free-slip", "no-slip")
 AXES = ("x", "y", "z")
-FRAME_FIELDS = ("velocity", "density", "pressure", "kind", "id", "temperature", "energy")
+FRAME_FIELDS = ("velocity", "density", "pressure", "kind", "id", "temperature", "energy", "body")
 PRECISIONS = ("single", "double")
 
 
@@ -95,6 +95,8 @@ class Case:
     fluids: tuple = opt(unit="", doc="fluid blocks ([[fluid]] tables): a shape, an initial velocity, hydrostatic start")
     walls: tuple = opt((), "", "wall bodies ([[wall]] tables): tanks with an open top, or solid shapes; "
                        "optional velocity and temperature")
+    bodies: tuple = opt((), "", "rigid bodies ([[body]] tables) that the flow moves: a solid shape, density or "
+                        "mass, initial velocity and omega, fixed degrees of freedom (bodies/body.py)")
     description: str = opt("", "", "one line saying what the case shows")
     rho0: float = opt(1000.0, "kg/m^3", "reference density of the fluid")
     gravity: tuple = opt((0.0, -9.81), "m/s^2", "gravity vector (dim components)")
@@ -145,7 +147,8 @@ class Case:
     frame_format: str = opt("xdmf", "", "format of the frames: xdmf (particles.xdmf + one compressed HDF5 file a "
                             "frame; ParaView, VisIt, meshio) or vtu (particles.pvd + VTK XML files, uncompressed)")
     frame_fields: tuple = opt((), "", "fields written in each frame besides the positions, among "
-                              + ", ".join(FRAME_FIELDS) + " (temperature and energy where the run has them); "
+                              + ", ".join(FRAME_FIELDS) + " (temperature and energy where the run has them, body where it has "
+                              "rigid bodies: the body's number, -1 for other particles); "
                               "default: all")
     frame_precision: str = opt("single", "", "precision of the frames' fields: single (float32) or double; the "
                                "positions are always written in double")
@@ -156,6 +159,7 @@ class Case:
     def __post_init__(self):
         object.__setattr__(self, "walls", tuple(w if isinstance(w, Wall) else Wall(w) for w in self.walls))
         object.__setattr__(self, "periodic", tuple(self.periodic))
+        object.__setattr__(self, "bodies", tuple(self.bodies))
         if isinstance(self.frame_fields, list):
             object.__setattr__(self, "frame_fields", tuple(self.frame_fields))
         self.validate()
@@ -261,7 +265,8 @@ class Case:
         if self.precision != "double" and "precision" not in scheme.options:
             bad("precision", self.precision, f"double with scheme = {self.scheme!r} (single precision is for "
                 f"{', '.join(n for n, s in SCHEMES.items() if 'precision' in s.options)})")
-        for k, w in enumerate(self.walls):
+        self._validate_bodies(bad)
+        for k, w in enumerate(self.solids):
             treatment = w.boundary or self.boundary
             if treatment not in scheme.wall_treatments:
                 bad("boundary", treatment, f"{' or '.join(scheme.wall_treatments)} with scheme = {self.scheme!r} "
@@ -272,10 +277,44 @@ class Case:
                                                  math.isfinite(self.repulsion_k) and self.repulsion_k > 0):
             bad("repulsion_k", self.repulsion_k, "a finite number > 0, or unset")
         for p in self.probes:
+            b = getattr(p, "body", None)
+            if b is not None and not (isinstance(b, int) and 0 <= b < len(self.bodies)):
+                bad(f"probe {p.name!r} body", b, f"a body index, 0 to {len(self.bodies) - 1}" if self.bodies
+                    else "no body probe: the case has no [[body]] tables")
             k = getattr(p, "follow", None)
-            if k is not None and not (0 <= k < len(self.walls)):
-                bad(f"probe {p.name!r} follow", k, f"a wall index, 0 to {len(self.walls) - 1}" if self.walls
-                    else "no follow: the case has no walls")
+            if k is not None and not (0 <= k < len(self.solids)):
+                bad(f"probe {p.name!r} follow", k, f"a wall index (bodies after the walls), 0 to "
+                    f"{len(self.solids) - 1}" if self.solids else "no follow: the case has no walls")
+
+    def _validate_bodies(self, bad) -> None:
+        from ..bodies import Body
+
+        for k, b in enumerate(self.bodies):
+            if not isinstance(b, Body):
+                bad(f"bodies[{k}]", b, "a Body (lisse.bodies.Body; a [[body]] table)")
+            b.validate(self, k)
+            treatment = b.boundary or self.boundary
+            if treatment in BOUNDARIES and not BOUNDARIES[treatment].carries_bodies:
+                bad(f"bodies[{k}].boundary", treatment, " or ".join(n for n, c in BOUNDARIES.items() if c.carries_bodies)
+                    + " (the treatments whose wall particles a body can be made of)")
+        if self.bodies:
+            if not SCHEMES[self.scheme].couples_bodies:
+                bad("scheme", self.scheme, " or ".join(n for n, s in SCHEMES.items() if s.couples_bodies)
+                    + " with [[body]] tables (the schemes that give the force of the fluid on a body)")
+            if not INTEGRATORS[self.integrator].moves_bodies:
+                bad("integrator", self.integrator, " or ".join(n for n, c in INTEGRATORS.items() if c.moves_bodies)
+                    + " with [[body]] tables")
+            if self.periodic:
+                bad("periodic", list(self.periodic), "no periodic axes with [[body]] tables")
+            for k, w in enumerate(self.walls):
+                t = w.boundary or self.boundary
+                if t in BOUNDARIES and BOUNDARIES[t].makes_images:
+                    bad(f"walls[{k}].boundary", t, "walls of particles (not images) with [[body]] tables")
+
+    @property
+    def solids(self) -> tuple:
+        """The walls, then the bodies as walls (Wall objects): every solid body of wall particles."""
+        return self.walls + tuple(b.wall() for b in self.bodies)
 
     # -- derived quantities -----------------------------------------------------------------
     @property

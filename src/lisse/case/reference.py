@@ -34,7 +34,7 @@ def reference_markdown() -> str:
            "(`lisse.Case(...)`) take the same names. Made from the schema by "
            "`python -m lisse.case.reference`; a test checks that this page matches it.", "",
            "## Case fields", "", "| field | default | unit | meaning |", "|---|---|---|---|"]
-    toml_names = {"fluids": "fluid", "walls": "wall", "probes": "probe"}
+    toml_names = {"fluids": "fluid", "walls": "wall", "bodies": "body", "probes": "probe"}
     for f in dataclasses.fields(Case):
         name = toml_names.get(f.name, f.name)
         unit = f.metadata.get("unit", "") or ""
@@ -78,6 +78,23 @@ def reference_markdown() -> str:
             "interpolated linearly between rows, from the first row's; held after the last |",
             "| `rotation` | `centre` [m] (2D), `amplitude` [deg], `period` [s], `phase` [deg] | rotation by "
             "theta = amplitude (sin(w t + phase) - sin(phase)) about centre |",
+            "", "## Rigid bodies", "",
+            "A `[[body]]` table (bodies/body.py) holds one shape key and the fields below; the body is "
+            "made of wall particles of its `boundary` treatment (" + ", ".join(
+                n for n, c in BOUNDARIES.items() if c.carries_bodies) + ") and moves as a rigid whole under "
+            "gravity and the force and torque of the fluid (bodies/coupling.py), with scheme "
+            + ", ".join(n for n, c in SCHEMES.items() if c.couples_bodies) + " and the leapfrog integrator. "
+            "Each sample of the probes adds a row per body to bodies.csv (`load_run(...).body(k)`); frames "
+            "carry a `body` field (-1: not a body's particle). A body is solid number len(walls) + k for a "
+            "probe's `follow`; it displaces the fluid it is placed in.", "",
+            "| field | default | meaning |", "|---|---|---|",
+            "| `density` | - | [kg/m^3], or give `mass` [kg] (per metre of span in 2D): one of the two |",
+            "| `velocity` | `[0, ...]` | [m/s] at t = 0 |",
+            "| `omega` | `0` | [rad/s] at t = 0: a number about z in 2D, three components in 3D |",
+            "| `fixed` | `[]` | degrees of freedom held, among \"x\", \"y\", \"z\", \"rotation\" |",
+            "| `boundary` | the case's | the wall treatment of its particles |",
+            "| `restitution` | `0.5` | of its contacts with walls and other bodies: rebound over approach speed "
+            "(bodies/contact.py, a spring-dashpot between particles of different solids closer than dp) |",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():
         out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]

@@ -24,6 +24,10 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     [[wall]]               # or a solid shape filled with wall particles (an obstacle)
     box = { lo = [2.0, 0.0], hi = [2.2, 0.3] }
 
+    [[body]]               # a rigid body the flow moves (bodies/body.py): a solid shape and
+    box = { lo = [1.0, 1.8], hi = [1.2, 2.0] }    # density or mass; optional velocity, omega,
+    density = 500.0                               # fixed = ["x", "rotation"], boundary
+
     [[probe]]              # kind = "wall_pressure" | "surge_front" | "column_height"
     kind = "surge_front"
     name = "front"
@@ -38,7 +42,7 @@ from dataclasses import MISSING, fields
 from pathlib import Path
 
 from ..geometry import Box, Circle, Cylinder, Difference, Polygon, StlSolid, Tank
-from ..probes import ColumnHeight, KineticEnergy, MaxHeight, MaxSpeed, SurfaceElevation, SurgeFront, WallPressure
+from ..probes import BodyQuantity, ColumnHeight, KineticEnergy, MaxHeight, MaxSpeed, SurfaceElevation, SurgeFront, WallPressure
 from .model import Case, CaseError, FluidBlock, Wall
 
 if sys.version_info >= (3, 11):
@@ -48,7 +52,7 @@ else:  # pragma: no cover
 
 PROBE_KINDS = {"wall_pressure": WallPressure, "surge_front": SurgeFront, "column_height": ColumnHeight,
                "max_height": MaxHeight, "max_speed": MaxSpeed, "kinetic_energy": KineticEnergy,
-               "elevation": SurfaceElevation}
+               "elevation": SurfaceElevation, "body": BodyQuantity}
 _SCALARS = {"str": str, "int": int, "float": float, "bool": bool}
 
 
@@ -65,7 +69,7 @@ def _scalar_types() -> dict:
 
 
 _SCALAR_TYPES = _scalar_types()
-_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "probe", "periodic", "domain", "frame_fields"}
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "body", "probe", "periodic", "domain", "frame_fields"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 
 
@@ -211,15 +215,20 @@ def _probe(where: str, t: dict, dim: int):
             args[name] = _vector(f"{where}.{name}", v, dim - 1 if cls is SurfaceElevation else dim)
         elif name == "follow":
             args[name] = _typed(f"{where}.follow", v, int)
-        elif name == "name":
-            args[name] = _typed(f"{where}.name", v, str)
+        elif name in ("name", "quantity"):
+            args[name] = _typed(f"{where}.{name}", v, str)
+        elif name == "body":
+            args[name] = _typed(f"{where}.body", v, int)
         elif name == "axis":
             args[name] = _typed(f"{where}.axis", v, int)
             if not 0 <= args[name] < dim:
                 raise CaseError(f"{where}.axis: got {v!r}; allowed: 0 to {dim - 1}")
         else:
             args[name] = _typed(f"{where}.{name}", v, float)
-    return cls(**args)
+    try:
+        return cls(**args)
+    except ValueError as e:
+        raise CaseError(f"{where}.{e}") from None
 
 
 _MOTION_KEYS = {"sinusoid": {"amplitude": "vector", "period": float, "phase": float},
@@ -339,6 +348,7 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
                 raise CaseError(f"{where}.tank: {e}") from None
         else:
             walls.append(Wall(_shape(where, t, dim, base), **extra))
+    kw["bodies"] = tuple(_body(f"body[{k}]", t, dim, base) for k, t in enumerate(_list_of_tables(data, "body")))
     if "domain" in data:
         kw["domain"] = _box("domain", data["domain"], dim, Box)
     if "periodic" in data:
@@ -356,6 +366,25 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     if len(set(names)) != len(names):
         raise CaseError(f"probe: names must differ, got {names!r}")
     return Case(fluids=tuple(fluids), walls=tuple(walls), probes=probes, **kw)
+
+
+def _body(where: str, t: dict, dim: int, base: Path):
+    from ..bodies import Body
+
+    _table(where, t, set(SHAPE_KEYS) | {"density", "mass", "velocity", "omega", "fixed", "boundary", "restitution"})
+    args = {k: _typed(f"{where}.{k}", t[k], float) for k in ("density", "mass", "restitution") if k in t}
+    if "velocity" in t:
+        args["velocity"] = _vector(f"{where}.velocity", t["velocity"], dim)
+    if "omega" in t:
+        args["omega"] = _vector(f"{where}.omega", t["omega"], 3) if dim == 3 else _typed(f"{where}.omega", t["omega"], float)
+    if "fixed" in t:
+        f = t["fixed"]
+        if not isinstance(f, list) or not all(isinstance(a, str) for a in f):
+            raise CaseError(f"{where}.fixed: got {f!r}; allowed: a list of names, e.g. [\"x\", \"rotation\"]")
+        args["fixed"] = tuple(f)
+    if "boundary" in t:
+        args["boundary"] = _typed(f"{where}.boundary", t["boundary"], str)
+    return Body(_shape(where, t, dim, base), **args)
 
 
 def load_case(path) -> Case:
@@ -432,6 +461,19 @@ def case_to_toml(case: Case) -> str:
             lines.append(f"boundary = {_fmt(wall.boundary)}")
         if wall.slip is not None:
             lines.append(f"slip = {_fmt(wall.slip)}")
+    for b in case.bodies:
+        lines += ["", "[[body]]", _shape_toml(b.shape)]
+        for k in ("density", "mass", "boundary"):
+            if getattr(b, k) is not None:
+                lines.append(f"{k} = {_fmt(getattr(b, k))}")
+        if b.velocity:
+            lines.append(f"velocity = {_fmt(b.velocity)}")
+        if b.omega != 0.0:
+            lines.append(f"omega = {_fmt(b.omega)}")
+        if b.fixed:
+            lines.append(f"fixed = {_fmt(list(b.fixed))}")
+        if b.restitution != 0.5:
+            lines.append(f"restitution = {_fmt(b.restitution)}")
     for p in case.probes:
         kind = next(k for k, c in PROBE_KINDS.items() if isinstance(p, c))
         lines += ["", "[[probe]]", f'kind = "{kind}"']

@@ -58,6 +58,7 @@ def _kick(v, rho, acc, drho, dt, acc_n, drho_n, kind, summed, floor):
 
 class Leapfrog:
     name = "leapfrog"
+    moves_bodies = True  # rigid bodies (bodies/) are kicked and drifted with the fluid
     evaluations_per_step = 1
 
     def __init__(self, timestep):
@@ -90,12 +91,16 @@ class Leapfrog:
             ps.drho_n[:] = drho
             for f, rate in system.scalar_rates.items():
                 ps.fields[f + "_rate_n"][:] = rate
+            if system.bodies is not None:
+                system.bodies.prime()
             self._limits = system.time_step_limits()
             self._primed = True
         dt = min(self.timestep(*self._limits), dt_max)
         ps = system.particles
         _kick_drift(ps.x, ps.v, ps.rho, ps.acc_n, ps.drho_n, dt, ps.kind, system.summed_density, system.wall_rho_floor)
         scheme.drift(ps, dt)
+        if system.bodies is not None:  # rigid bodies: the same kick and drift (bodies/rigid_motion.py)
+            system.bodies.kick_drift(dt)
         for f in system.scalars:
             a, rate = ps.fields[f], ps.fields[f + "_rate_n"]
             a += dt * rate
@@ -104,6 +109,8 @@ class Leapfrog:
         self._limits = system.time_step_limits()
         ps = system.particles
         _kick(ps.v, ps.rho, acc, drho, dt, ps.acc_n, ps.drho_n, ps.kind, system.summed_density, system.wall_rho_floor)
+        if system.bodies is not None:
+            system.bodies.kick(dt)
         for f, rate in system.scalar_rates.items():
             ps.fields[f] += 0.5 * dt * (rate - ps.fields[f + "_rate_n"])
             ps.fields[f + "_rate_n"][:] = rate

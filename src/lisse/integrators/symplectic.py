@@ -46,6 +46,7 @@ def _correct(x, v, rho, acc, drho, dt, x0, v0, rho0, kind, summed, floor):
 
 class Symplectic:
     name = "symplectic"
+    moves_bodies = False  # rigid bodies (bodies/) step with the leapfrog only
     evaluations_per_step = 2
 
     def __init__(self, timestep):

@@ -35,6 +35,7 @@ def _verlet(x, v, rho, acc, drho, dt, v_prev, rho_prev, euler, kind, summed, flo
 
 class Verlet:
     name = "verlet"
+    moves_bodies = False  # rigid bodies (bodies/) step with the leapfrog only
     evaluations_per_step = 1
 
     def __init__(self, timestep, euler_every: int = 40):

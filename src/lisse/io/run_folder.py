@@ -3,6 +3,7 @@
   particles.xdmf, particles_NNNN.h5   frames (position, velocity, density, pressure, kind, id);
                                       or particles.pvd, particles_NNNN.vtu (io/frames.py)
   probes.csv                          header row `t,<probe>,...`, one row per sample, SI units
+  bodies.csv                          rigid bodies: `t,body,x,y,z,qw,...` one row per body and sample
   summary.json                        the run's facts (case, sizes, steps, timings, escapes, ...)
 """
 from __future__ import annotations
@@ -42,6 +43,15 @@ class Run:
     times: np.ndarray
     _files: list
     _format: type | None = None
+    bodies: dict | None = None  # bodies.csv by column (t, body, x, y, z, qw, ..., angle, vx, ..., tz), or None
+
+    def body(self, k: int) -> dict:
+        """The rows of rigid body k of bodies.csv, by column: t [s], x y z [m], qw qx qy qz,
+        angle [deg] (about z), vx vy vz [m/s], wx wy wz [rad/s], fx fy fz [N], tx ty tz [N m]."""
+        if not self.bodies:
+            raise KeyError(f"{self.path}: the run has no rigid bodies (no bodies.csv)")
+        sel = self.bodies["body"] == k
+        return {name: col[sel] for name, col in self.bodies.items()}
 
     def frame(self, k: int) -> dict:
         """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays, and T
@@ -50,7 +60,7 @@ class Run:
         dim = int(self.summary.get("dim", 3))
         out = {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
                "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
-        for key, name in (("T", "temperature"), ("e", "energy")):
+        for key, name in (("T", "temperature"), ("e", "energy"), ("body", "body")):
             if name in data:
                 out[key] = data[name]
         return out
@@ -65,15 +75,22 @@ def load_run(path) -> Run:
     if not (path / "summary.json").is_file():
         raise FileNotFoundError(f"{path}: not a lisse run folder (no summary.json)")
     summary = json.loads((path / "summary.json").read_text())
-    probes: dict[str, np.ndarray] = {}
-    pfile = path / "probes.csv"
-    if pfile.is_file():
-        with open(pfile, newline="") as fh:
-            rows = list(csv.reader(fh))
-        if rows:
-            cols = list(zip(*rows[1:])) if len(rows) > 1 else [[] for _ in rows[0]]
-            for name, col in zip(rows[0], cols):
-                probes[name] = np.array(col, dtype=float)
+    probes = _read_columns(path / "probes.csv") or {}
     fmt, index = find_index(path)
     entries = fmt.read_index(index) if fmt is not None else []
-    return Run(path, summary, probes, np.array([t for t, _ in entries]), [f for _, f in entries], fmt)
+    return Run(path, summary, probes, np.array([t for t, _ in entries]), [f for _, f in entries], fmt,
+               _read_columns(path / "bodies.csv"))
+
+
+def _read_columns(file: Path) -> dict | None:
+    """A CSV file with a header row, as {column: float array}; None where there is no file."""
+    if not file.is_file():
+        return None
+    out: dict[str, np.ndarray] = {}
+    with open(file, newline="") as fh:
+        rows = list(csv.reader(fh))
+    if rows:
+        cols = list(zip(*rows[1:])) if len(rows) > 1 else [[] for _ in rows[0]]
+        for name, col in zip(rows[0], cols):
+            out[name] = np.array(col, dtype=float)
+    return out

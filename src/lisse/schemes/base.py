@@ -33,7 +33,8 @@ meets it:
   (an explicit scheme: its integrator's).
 - `drift(ps, dt)`: called by the leapfrog after its drift (the transport velocity adds to it).
 - `update_pressure(ps)`, `p`: pressures for probes and output; `wall_forces(...)`: the load
-  of the fluid on wall particles, for the wall-pressure probe.
+  of the fluid on wall particles, for the wall-pressure probe; `body_forces(...)` the same
+  from the rows of the last rates, for rigid bodies (where `couples_bodies`).
 - `sound_speed(case)` [m/s] or None, `summary_line(case)` and `preflight(system, report)`:
   what the summary, `lisse run` and `lisse check` say of it, and the time step it expects at
   rest; `restored(ps)`: after a checkpoint replaced the fields.
@@ -57,6 +58,7 @@ class Scheme:
     reads: tuple = ("v", "rho", "mass", "kind")
     writes: tuple = ()
     uses_pair_list = False  # its rates run over the System's Verlet list where one is kept
+    couples_bodies = False  # it gives the force of the fluid on a rigid body's particles (body_forces)
     needs_mirror = False  # its rates read each wall particle's mirror offset (field "mirror": no-slip walls)
     integrator = None  # an explicit scheme's integrator, given by `setup`
 
@@ -123,6 +125,11 @@ class Scheme:
         """The forces of the fluid on the selected wall particles into out (n, 3) [N]; NaN (no
         reading) for a scheme that does not define them."""
         out[:] = np.nan
+
+    def body_forces(self, view, cl, selection, out) -> None:
+        """The forces (n, 3) [N] of the fluid on the selected wall particles of a rigid body,
+        from the last rates (a scheme with `couples_bodies`)."""
+        raise NotImplementedError(f"scheme {self.name!r} gives no force on a rigid body")
 
     def summary_line(self, case) -> str:
         """What `lisse run` says of the scheme's speed of sound when it starts."""

@@ -476,6 +476,7 @@ class WCSPH(Scheme):
                "precision")
     wall_treatments = ("dynamic", "ghost", "repulsive", "mirror")
     uses_pair_list = True
+    couples_bodies = True
     scalars = ()  # integrated fields besides x, v, rho
     scalar_rates = {}
     reads = ("v", "rho", "mass", "kind", "mirror")  # the fields `rates` reads besides x
@@ -678,6 +679,14 @@ class WCSPH(Scheme):
         rep, k_rep, inv_hr = self.repulsion(view)
         wall_forces_loop(np.asarray(selection, dtype=np.int64), P, view.kind, cells, start, nx, ny, (0,) * dim, reach,
                          self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
+
+    def body_forces(self, view, cl, selection, out) -> None:
+        """wall_forces on the rows the last rates packed (positions, velocities, pressures of
+        this evaluation): no second packing pass a step."""
+        cells, start, nx, ny, dim, reach = cl.args
+        rep, k_rep, inv_hr = self.repulsion(view)
+        wall_forces_loop(np.asarray(selection, dtype=np.int64), self.packed, view.kind, cells, start, nx, ny,
+                         (0,) * dim, reach, self._ktag, self.constants(k_rep, inv_hr, laminar=False), view.v, rep, out)
 
     def preflight(self, system, report) -> float:
         """The Mach number of the expected flow (refused above MAX_MACH); returns the time step at

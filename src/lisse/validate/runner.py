@@ -13,8 +13,14 @@ from pathlib import Path
 
 from ..case import CaseError
 from ..io.atomic import write_text
-from .cases import CASES, Context, Metric, Outcome
+from .bodies import CASES as BODY_CASES
+from .cases import CASES as FLOW_CASES
+from .cases import Context, Metric, Outcome
 from .report import write_report
+
+# the flows, the rigid bodies, and the convergence study last
+CASES = {**{k: v for k, v in FLOW_CASES.items() if k != "convergence"}, **BODY_CASES,
+         "convergence": FLOW_CASES["convergence"]}
 
 
 def _load(out: Path, quick: bool) -> dict:

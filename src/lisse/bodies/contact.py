@@ -1,0 +1,165 @@
+"""Contacts of rigid bodies with walls and with each other: a soft-sphere (discrete element)
+force between the particles of different solids.
+
+The fluid's pair terms leave wall-wall pairs out, so without a contact force a body would pass
+through the tank floor or another body. Each pair of particles (i of a body, j of another solid:
+a wall, an obstacle or another body) closer than dp, the lattice spacing at which solids are
+built, pushes apart along n = (x_i - x_j) / r with the linear spring-dashpot of Cundall & Strack
+(1979), as the DEM of DualSPHysics does for floating bodies (Canelas et al. 2016, with a
+Hertzian spring):
+  F_i = max(0, k (dp - r) - c v_n) n,   v_n = (v_i - v_j) . n,
+  k = m omega^2,   c = 2 zeta m omega,   zeta = -ln e / sqrt(pi^2 + ln^2 e),
+shared by the pairs of one contact: k and c are divided by the number of particle pairs between
+the two solids, so a contact is one oscillator of mass m, the body's mass M (against a wall) or
+the reduced mass M_a M_b / (M_a + M_b) of two bodies, whatever the number of pairs; e is the
+coefficient of restitution of a flat impact (two bodies: the mean of their damping ratios) and
+omega = 2 pi / (STEPS_PER_CONTACT dt0) the contact's frequency, set from the time step at rest
+dt0 so that a contact lasts some STEPS_PER_CONTACT steps and the explicit leapfrog resolves it.
+An impact at speed v sinks in by about v / omega (0.1 dp below v = 0.1 dp omega); a body
+resting under its weight sinks in by g / omega^2. The pairs between two solids are counted from both sides alike, so
+two bodies get equal and opposite forces. No tangential force (no friction). The force never
+pulls (max(0, ...)). Units: N, m, s, kg.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+from ..neighbours.cell_list import offsets, row_range
+
+STEPS_PER_CONTACT = 20  # time steps of the rest time step over one contact period 2 pi / omega
+
+
+@njit(cache=True, inline="always")
+def _partner(j, kind, motion, first):
+    """The solid of particle j as a contact partner: 0 a wall (fixed or moved along a path),
+    1 + k body k, -1 fluid."""
+    if kind[j] == 0:
+        return -1
+    return 0 if motion[j] < first else motion[j] - first + 1
+
+
+@njit(cache=True, parallel=True)
+def contact_counts(sel, x, kind, motion, first, cells, start, nx, ny, dtag, reach, d0, cnt):
+    """cnt[k, p]: the particles of partner p (_partner) within d0 [m] of the selected body
+    particle i = sel[k], other than its own body's."""
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    d02 = d0 * d0
+    for k in prange(sel.shape[0]):
+        i = sel[k]
+        for p in range(cnt.shape[1]):
+            cnt[k, p] = 0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    p = _partner(j, kind, motion, first)
+                    if p < 0 or motion[j] == motion[i]:
+                        continue
+                    r0 = x[i, 0] - x[j, 0]
+                    r1 = x[i, 1] - x[j, 1]
+                    r2 = x[i, 2] - x[j, 2]
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if 0.0 < rr < d02:
+                        cnt[k, p] += 1
+
+
+@njit(cache=True, parallel=True)
+def contact_forces(sel, x, v, kind, motion, first, pairs, mu, zeta, cells, start, nx, ny, dtag, reach, d0, omega,
+                   out, deep):
+    """The contact force (n, 3) [N] on each selected body particle i = sel[k] from the particles
+    of other solids within d0 [m]: per pair (mu omega^2 (d0 - r) - 2 zeta mu omega v_n) n /
+    pairs[a, p], never pulling, with a = i's body and p the partner (_partner): the pairs
+    between two solids share their contact's spring and dashpot, so a flat contact is the
+    oscillator of the module docstring whatever its number of pairs. mu[a, p]: the contact's
+    mass [kg]; zeta[a]: body a's damping ratio. deep[k]: the largest d0 - r of i's pairs [m]
+    (0: none in contact)."""
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    d02 = d0 * d0
+    w2 = omega * omega
+    for k in prange(sel.shape[0]):
+        i = sel[k]
+        a = motion[i] - first
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        dmax = 0.0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    p = _partner(j, kind, motion, first)
+                    if p < 0 or motion[j] == motion[i]:
+                        continue
+                    r0 = x[i, 0] - x[j, 0]
+                    r1 = x[i, 1] - x[j, 1]
+                    r2 = x[i, 2] - x[j, 2]
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr >= d02 or rr == 0.0:
+                        continue
+                    r = rr**0.5
+                    dmax = max(dmax, d0 - r)
+                    n0, n1, n2 = r0 / r, r1 / r, r2 / r
+                    vn = (v[i, 0] - v[j, 0]) * n0 + (v[i, 1] - v[j, 1]) * n1 + (v[i, 2] - v[j, 2]) * n2
+                    z = zeta[a] if p == 0 else 0.5 * (zeta[a] + zeta[p - 1])
+                    fn = mu[a, p] * (w2 * (d0 - r) - 2.0 * z * omega * vn) / pairs[a, p]
+                    if fn > 0.0:
+                        f0 += fn * n0
+                        f1 += fn * n1
+                        f2 += fn * n2
+        out[k, 0] = f0
+        out[k, 1] = f1
+        out[k, 2] = f2
+        deep[k] = dmax
+
+
+def damping_ratio(restitution: float) -> float:
+    """zeta of a linear spring-dashpot whose rebound keeps `restitution` of the approach speed."""
+    le = math.log(restitution)
+    return -le / math.sqrt(math.pi**2 + le * le)
+
+
+@dataclass(frozen=True)
+class Contact:
+    """The contact model (the module docstring): the time step at rest dt0 [s], the contact
+    distance d0 [m] (dp), the bodies' masses [kg] and damping ratios, the first body's motion
+    index."""
+
+    dt0: float
+    d0: float
+    masses: np.ndarray
+    zetas: np.ndarray
+    first: int
+
+    @property
+    def omega(self) -> float:
+        return 2.0 * math.pi / (STEPS_PER_CONTACT * self.dt0)
+
+    def forces(self, view, cl, idx, which, out) -> float:
+        """Contact forces on the body particles idx (of bodies `which`) of the sorted set
+        `view` into out (n, 3); returns the deepest overlap d0 - r of any pair [m]."""
+        cells, start, nx, ny, dim, reach = cl.args
+        nb = len(self.masses)
+        cnt = np.zeros((len(idx), nb + 1), dtype=np.int32)
+        args = (cells, start, nx, ny, (0,) * dim, reach, self.d0)
+        contact_counts(idx, view.x, view.kind, view.motion, self.first, *args, cnt)
+        pairs = np.zeros((nb, nb + 1))
+        np.add.at(pairs, which, cnt)
+        if not pairs.any():
+            out[:] = 0.0
+            return 0.0
+        m = self.masses
+        mu = np.empty((nb, nb + 1))
+        mu[:, 0] = m
+        mu[:, 1:] = m[:, None] * m[None, :] / (m[:, None] + m[None, :])
+        deep = np.zeros(len(idx))
+        contact_forces(idx, view.x, view.v, view.kind, view.motion, self.first, np.maximum(pairs, 1.0), mu,
+                       self.zetas, *args, self.omega, out, deep)
+        return float(deep.max(initial=0.0))

@@ -1,0 +1,138 @@
+"""The validation cases of rigid bodies (bodies/): a floating box's draft against Archimedes, a
+sinking disc's acceleration against the added mass of a circle, and a neutrally buoyant body
+at rest. Each runs a built-in case (quick: coarser and shorter, for CI).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..bodies import Body
+from ..cases import builtin_case
+from ..geometry import Box
+from ..viz.snapshot import figure_module
+from .cases import Context, Metric, Outcome, _n, _save
+
+G = 9.81
+
+
+def rest_draft(t, bottom, level, t_from: float):
+    """(draft [m], periods, heave amplitude [m]) at rest: the mean of level - bottom over the
+    whole heave periods after t_from (between the first and last upward crossings of the
+    bottom's mean), so a heave not yet damped does not bias it."""
+    w = t >= t_from
+    bw, lw = bottom[w], level[w]
+    m = bw.mean()
+    ups = np.flatnonzero((bw[:-1] < m) & (bw[1:] >= m)) + 1
+    sl = slice(ups[0], ups[-1]) if len(ups) >= 2 else slice(None)
+    return float((lw[sl] - bw[sl]).mean()), max(len(ups) - 1, 0), float(np.ptp(bw[sl]) / 2)
+
+
+def floating_box(ctx: Context) -> Outcome:
+    """The floating box's draft at rest against m / (rho0 B), and its heave decaying."""
+    kw = dict(dp=0.02, t_end=3.0) if ctx.quick else {}
+    res, run, wall = ctx.simulate("floating-box", **kw)
+    case = res.system.case
+    body = res.system.bodies.motions[0]
+    width = float(np.subtract(case.bodies[0].shape.hi, case.bodies[0].shape.lo)[0])
+    expected = body.mass / (case.rho0 * width)
+    pr = run.probes
+    t, bottom = pr["t"], pr["bottom"]
+    level = 0.4 + 0.5 * (pr["eta_left"] + pr["eta_right"])
+    t_end = res.summary["t_end"]
+    draft, periods, amp_late = rest_draft(t, bottom, level, t_end - 2.0)
+    first = (t > 0.05) & (t < 1.05)
+    amp_first = float(np.ptp(bottom[first]) / 2)
+    err = abs(draft / expected - 1) * 100
+    threshold = 2.5 if ctx.quick else 1.0
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, level - bottom, lw=1, label=f"lisse: waterline - bottom, dp = {res.summary['dp']:g} m")
+    ax.axhline(expected, color="k", ls="--", label=f"m / (rho0 B) = {expected:.4g} m")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("draft [m]")
+    ax.legend(fontsize=8)
+    ax.set_title("floating box (density 500 kg/m^3): draft")
+    b = run.body(0)
+    return Outcome("floating-box", [
+        Metric(f"draft at rest vs m / (rho0 B), over {periods} heave periods", err, threshold, unit="%"),
+        Metric("heave amplitude in the last periods / in the first second", amp_late / amp_first, 1.0),
+        Metric("largest roll angle", float(np.abs(b["angle"]).max()), 1.0, unit="deg"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("floating-box"))], _n(res), wall,
+        f"dp = {res.summary['dp']:g} m, t_end = {t_end:g} s",
+        f"Draft {draft:.5g} m against {expected:.4g} m; heave amplitude {amp_first * 1e3:.2f} mm in the first second, "
+        f"{amp_late * 1e3:.2f} mm at the end. The quick run (dp = 0.02 m) is judged at 2.5 %: at that resolution the "
+        "ghost walls leave the fluid 1.6 % further off the box than the lattice (docs/results.md); the built-in "
+        "resolution is judged at the 1 % target.")
+
+
+def sinking_cylinder(ctx: Context) -> Outcome:
+    """The sinking disc's acceleration once released, against g (rho_b - rho_f) / (rho_b + rho_f)."""
+    kw = dict(dp=0.02, t_end=0.1) if ctx.quick else {}
+    res, run, wall = ctx.simulate("sinking-cylinder", **kw)
+    case = res.system.case
+    ps = res.system.particles
+    body = res.system.bodies.motions[0]
+    n = int(np.sum(ps.motion == res.system.bodies.first))
+    rho_b = body.mass / (n * case.dp**2)
+    rho_f = case.rho0
+    expected = G * (rho_b - rho_f) / (rho_b + rho_f)
+    b = run.body(0)
+    t, vy = b["t"], b["vy"]
+    early = t <= 0.02
+    a0 = -float(np.polyfit(t[early], vy[early], 1)[0])
+    later = (t >= 0.05) & (t <= 0.15)
+    a1 = -float(np.polyfit(t[later], vy[later], 1)[0]) if later.sum() > 2 else float("nan")
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, -vy, lw=1, label=f"lisse: sinking speed, dp = {res.summary['dp']:g} m")
+    ax.plot(t, expected * t, "k--", label=f"g (rho_b - rho_f) / (rho_b + rho_f) t, {expected:.3g} m/s^2")
+    ax.plot(t, G * (rho_b - rho_f) / rho_b * t, "k:", lw=1, label="without added mass, g (1 - rho_f / rho_b) t")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("speed [m/s]")
+    ax.set_ylim(0, 1.2 * max(float(-vy.min()), expected * t[-1]))
+    ax.legend(fontsize=8)
+    ax.set_title("sinking cylinder (density 2000 kg/m^3)")
+    return Outcome("sinking-cylinder", [
+        Metric("acceleration over the first 0.02 s vs the added-mass value", abs(a0 / expected - 1) * 100, 5.0, unit="%"),
+        Metric("acceleration over 0.05-0.15 s / the added-mass value (drag grows)", a1 / expected, None),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("sinking-cylinder"))], _n(res), wall,
+        f"dp = {res.summary['dp']:g} m, t_end = {res.summary['t_end']:g} s",
+        f"{a0:.4g} m/s^2 against {expected:.4g} (the 0.02 s are 7 acoustic times D / c0, after which the pressure "
+        "has answered the release). Later the drag of the artificial viscosity (alpha h c0 / 8, a Reynolds number "
+        "of about 10) slows the disc.")
+
+
+def neutral_body(ctx: Context) -> Outcome:
+    """A body of the fluid's density, released at rest under water, stays where it is."""
+    dp = 0.02 if ctx.quick else 0.01
+    case0 = builtin_case("floating-box", dp=dp)
+    depth = 0.4 - 0.2  # the body's centre below the still surface
+    c0 = case0.sound_speed
+    b = c0 * c0 * case0.rho0 / 7.0  # Tait's B (physics/eos.py, gamma = 7)
+    rho_local = case0.rho0 * (1.0 + case0.rho0 * G * depth / b) ** (1.0 / 7.0)
+    body = Body(Box((0.5, 0.15), (0.7, 0.25)), density=rho_local)
+    kw = dict(t_end=2.0) if ctx.quick else {}
+    res, run, wall = ctx.simulate("floating-box", tag="neutral", dp=dp, bodies=(body,), probes=(), **kw)
+    r = run.body(0)
+    moved = np.hypot(r["x"] - r["x"][0], r["y"] - r["y"][0])
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(r["t"], moved / dp, lw=1, label=f"lisse, dp = {dp:g} m")
+    ax.axhline(0.1, color="k", ls="--", label="0.1 dp")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("displacement / dp")
+    ax.legend(fontsize=8)
+    ax.set_title("a body of the fluid's density, released at rest under water")
+    return Outcome("neutral-body", [
+        Metric(f"largest displacement over {res.summary['t_end']:g} s", float(moved.max() / dp),
+               None if ctx.quick else 0.1, unit="dp"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("neutral-body"))], _n(res), wall, f"dp = {dp:g} m, t_end = {res.summary['t_end']:g} s",
+        f"The body's density is the fluid's at its depth, {rho_local:.5g} kg/m^3: a weakly compressible fluid is "
+        "denser below the surface (Tait), so a body of rho0 would rise there. Judged (0.1 dp over 5 s, the target) "
+        "at dp = 0.01 m only; the quick run (dp = 0.02 m, 2 s) is reported.")
+
+
+CASES = {"floating-box": floating_box, "sinking-cylinder": sinking_cylinder, "neutral-body": neutral_body}

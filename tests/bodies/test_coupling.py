@@ -1,0 +1,116 @@
+"""Rigid bodies in a case: the [[body]] table, its errors, the force of the fluid on a body, and
+what a run writes of it (bodies/coupling.py)."""
+import numpy as np
+import pytest
+
+import lisse
+from lisse import CaseError
+from lisse.bodies import Body
+from lisse.case.toml_file import case_from_dict, case_to_toml, load_case
+from lisse.geometry import Box
+from lisse.probes.wall_force import wall_forces
+from lisse.simulation import Simulation
+
+SMALL = dict(dp=0.02, t_end=0.05, frames=2)
+
+
+def doc(**body):
+    return {"dim": 2, "dp": 0.02, "t_end": 0.1, "fluid": [{"box": {"lo": [0, 0], "hi": [1.2, 0.4]}}],
+            "wall": [{"tank": {"lo": [0, 0], "hi": [1.2, 0.7]}}],
+            "body": [{"box": {"lo": [0.44, 0.36], "hi": [0.76, 0.46]}, **body}]}
+
+
+def test_body_table_reads_and_writes_back(tmp_path):
+    case = case_from_dict(doc(density=500.0, velocity=[0.1, 0.0], omega=0.5, fixed=["x"]))
+    b = case.bodies[0]
+    assert b == Body(Box((0.44, 0.36), (0.76, 0.46)), density=500.0, velocity=(0.1, 0.0), omega=0.5, fixed=("x",))
+    f = tmp_path / "c.toml"
+    f.write_text(case_to_toml(case))
+    assert load_case(f) == case
+    assert lisse.builtin_case("floating-box").bodies[0].density == 500.0
+
+
+@pytest.mark.parametrize("body, top, message", [
+    (dict(), {}, "bodies[0].density: got None; allowed: either density or mass"),
+    (dict(density=500.0, mass=3.0), {}, "either density or mass"),
+    (dict(density=-1.0), {}, "bodies[0].density: got -1.0; allowed: a finite number > 0"),
+    (dict(density=500.0, fixed=["w"]), {}, "bodies[0].fixed: got ['w']; allowed: distinct names among x, y, rotation"),
+    (dict(density=500.0, omega=[0, 0, 1]), {}, "body[0].omega: got [0, 0, 1]; allowed: a number"),
+    (dict(density=500.0, boundary="repulsive"), {}, "bodies[0].boundary: got 'repulsive'; allowed: dynamic or ghost"),
+    (dict(density=500.0), {"integrator": "symplectic"}, "integrator: got 'symplectic'; allowed: leapfrog"),
+    (dict(density=500.0), {"scheme": "tvf"}, "scheme: got 'tvf'; allowed: wcsph"),
+    (dict(density=500.0, spin=1), {}, "body[0].spin: unknown key"),
+])
+def test_bad_bodies_are_refused_by_name(body, top, message):
+    with pytest.raises(CaseError) as e:
+        case_from_dict({**doc(**body), **top})
+    assert message in str(e.value)
+
+
+def test_body_displaces_the_fluid_it_is_placed_in():
+    s = Simulation(lisse.builtin_case("floating-box", **SMALL)).system
+    ps = s.particles
+    box = s.case.bodies[0].shape
+    assert not np.any(box.contains(ps.x[ps.kind == 0]))
+    m = s.bodies.motions[0]
+    assert m.mass == pytest.approx(500.0 * 0.3 * 0.1, rel=1e-12)
+    assert np.allclose(m.c0[:2], [0.6, 0.41])
+
+
+def test_body_force_is_the_wall_force_of_its_particles():
+    """The force the body takes in a step is what the wall-force gauge reads on its particles
+    (the same pair terms, from the same rows) plus its weight."""
+    sim = Simulation(lisse.builtin_case("floating-box", **SMALL))
+    sys_ = sim.system
+    sys_.rates(0.0)
+    m = sys_.bodies.motions[0]
+    ps = sys_.particles
+    sel = np.flatnonzero(ps.motion == sys_.bodies.first)
+    f = wall_forces(sys_, sel, (ps, sys_.cell_list, sys_.scheme.p)).sum(axis=0)
+    assert np.allclose(m.force, f + m.mass * np.array([0.0, -9.81, 0.0]), rtol=1e-12, atol=1e-9)
+    # at rest, 1 cm above its draft: the water holds up less than its weight
+    assert 0 < f[1] < m.mass * 9.81
+
+
+def test_run_writes_the_bodies_and_reads_them_back(tmp_path):
+    Simulation(lisse.builtin_case("floating-box", **SMALL)).run(tmp_path / "r")
+    run = lisse.load_run(tmp_path / "r")
+    b = run.body(0)
+    assert b["t"][0] == 0.0 and b["t"][-1] == pytest.approx(SMALL["t_end"])
+    assert b["y"][0] == pytest.approx(0.41) and np.all(np.diff(b["y"]) <= 0)  # released above its draft: it sinks
+    fr = run.frame(-1)
+    assert set(np.unique(fr["body"])) == {-1, 0}
+    assert np.all(fr["kind"][fr["body"] == 0] == 1)
+    with pytest.raises(KeyError, match="no rigid bodies"):
+        lisse.load_run(tmp_path / "r").__class__.body(run.__class__(run.path, {}, {}, run.times, []), 0)
+
+
+def test_check_reports_mass_inertia_and_draft():
+    from lisse.check import preflight
+
+    r = preflight(lisse.Simulation(lisse.builtin_case("floating-box", dp=0.02)).system, time_it=False)
+    line = next(x for x in r.lines if x.startswith("body 0"))
+    assert "mass 15 kg per m of span" in line and "I_zz = 0.125" in line and "draft of 0.05 m" in line
+
+
+def test_placing_all_bodies_at_once_matches_each_motion():
+    """Bodies.place (one pass over every body's particles) against RigidMotion.position and
+    velocity, one body at a time, for turned and moving bodies."""
+    case = case_from_dict({**doc(density=500.0, omega=0.7, velocity=[0.2, -0.1]),
+                           "body": [{"box": {"lo": [0.44, 0.36], "hi": [0.76, 0.46]}, "density": 500.0, "omega": 0.7},
+                                    {"circle": {"centre": [0.2, 0.55], "radius": 0.05}, "density": 800.0,
+                                     "velocity": [0.3, 0.0]}]})
+    s = Simulation(case).system
+    bodies, ps = s.bodies, s.particles
+    for m in bodies.motions:  # a state away from the start: moved and turned
+        m.take(np.array([1.0, -2.0, 0.0]), np.array([0.0, 0.0, 0.05]))
+        m.prime()
+        for _ in range(50):
+            m.kick_drift(1e-3)
+            m.kick(1e-3)
+    bodies.place(ps)
+    for k, m in enumerate(bodies.motions):
+        sel = ps.motion == bodies.first + k
+        assert np.allclose(ps.x[sel], m.position(ps.body_x[sel]), rtol=0, atol=1e-14)
+        assert np.allclose(ps.v[sel], m.velocity(ps.body_x[sel]), rtol=0, atol=1e-14)
+        assert abs(m.angle) > 1e-3
