@@ -186,6 +186,9 @@ class System:
             motion = wall.motion
             if k >= n_walls:  # a rigid body: its motion from its particles at t = 0 (bodies/rigid_motion.py)
                 b = case.bodies[k - n_walls]
+                if len(pts) == 0:
+                    raise CaseError(f"bodies[{k - n_walls}]: the shape {b.shape} holds no particle at dp = {dp}; "
+                                    "use a smaller dp or a larger body")
                 p3 = np.zeros((len(pts), 3))
                 p3[:, :dim] = pts
                 mass = b.mass if b.mass is not None else b.density * len(pts) * dp**dim

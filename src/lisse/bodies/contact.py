@@ -150,8 +150,9 @@ class Contact:
         cnt = np.zeros((len(idx), nb + 1), dtype=np.int32)
         args = (cells, start, nx, ny, (0,) * dim, reach, self.d0)
         contact_counts(idx, view.x, view.kind, view.motion, self.first, *args, cnt)
-        pairs = np.zeros((nb, nb + 1))
-        np.add.at(pairs, which, cnt)
+        order = np.argsort(which, kind="stable")  # the particles body by body (every body has some)
+        starts = np.searchsorted(which[order], np.arange(nb))
+        pairs = np.add.reduceat(cnt[order], starts, axis=0).astype(float)  # pairs[a, p]: body a with partner p
         if not pairs.any():
             out[:] = 0.0
             return 0.0
