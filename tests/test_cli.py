@@ -14,6 +14,12 @@ def test_cases_lists_builtins():
     r = lisse("cases")
     assert r.returncode == 0
     assert "hydrostatic" in r.stdout and "dam-break" in r.stdout
+    from lisse import BUILTIN, builtin_case
+
+    lines = r.stdout.splitlines()
+    assert [ln.split()[0] for ln in lines] == list(BUILTIN)
+    starts = {ln.index(builtin_case(ln.split()[0]).description) for ln in lines}
+    assert len(starts) == 1  # the descriptions in one column, however long the names
 
 
 def test_run_with_overrides(tmp_path):

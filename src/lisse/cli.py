@@ -176,8 +176,9 @@ def main(argv=None) -> int:
             if args.show:
                 print(case_to_toml(builtin_case(args.show)), end="")
                 return 0
+            width = max(len(n) for n in BUILTIN)
             for name in BUILTIN:
-                print(f"{name:14s} {description(name)}")
+                print(f"{name:{width}s}  {description(name)}")
             return 0
     except CaseError as e:
         print(f"lisse: error: {e}", file=sys.stderr)
