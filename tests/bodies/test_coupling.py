@@ -114,3 +114,14 @@ def test_placing_all_bodies_at_once_matches_each_motion():
         assert np.allclose(ps.x[sel], m.position(ps.body_x[sel]), rtol=0, atol=1e-14)
         assert np.allclose(ps.v[sel], m.velocity(ps.body_x[sel]), rtol=0, atol=1e-14)
         assert abs(m.angle) > 1e-3
+
+
+def test_check_notes_a_body_off_the_fluids_lattice():
+    from lisse.check import preflight
+
+    on = lisse.builtin_case("floating-box-3d", dp=0.04)
+    off = on.with_overrides(bodies=(Body(Box((0.32, 0.32, 0.34), (0.68, 0.68, 0.54)), density=500.0),))
+    lines = {name: preflight(Simulation(c).system, time_it=False).lines for name, c in (("on", on), ("off", off))}
+    assert not any("off the fluid's lattice" in x for x in lines["on"])
+    note = next(x for x in lines["off"] if "off the fluid's lattice" in x)
+    assert "0.5 dp along z" in note and "along x" not in note

@@ -25,6 +25,16 @@ from .contact import Contact
 from .rigid_motion import RigidMotion
 
 
+def lattice_offset(body: np.ndarray, fluid: np.ndarray, dp: float) -> np.ndarray:
+    """How far (in dp, 0 to 0.5, per axis) the body's particles lie off the lattice of the
+    fluid's particles (that of the first fluid particle): 0 when the body fills lattice sites
+    the fluid would have taken."""
+    if len(fluid) == 0 or len(body) == 0:
+        return np.zeros(body.shape[1])
+    frac = np.mod((body - fluid[0]) / dp, 1.0)
+    return np.minimum(frac, 1.0 - frac).max(axis=0)
+
+
 def draft_at_rest(heights: np.ndarray, dp: float, dim: int, displaced: float) -> float:
     """The depth [m] below which the body's cells (side dp, centres at `heights` along the
     vertical) hold the volume `displaced` [m^3, m^2 in 2D] (Archimedes: M / rho0), upright."""
@@ -145,6 +155,12 @@ class Bodies:
             else:
                 line += "; sinks" if rho_b > case.rho0 else "; neutrally buoyant"
             lines.append(line)
+            off = lattice_offset(pts[:, :dim], ps.x[ps.kind == 0, :dim], dp)
+            if off.max() > 0.1:
+                axes = ", ".join(f"{off[d]:.2g} dp along {'xyz'[d]}" for d in range(dim) if off[d] > 0.1)
+                lines.append(f"note: body {k} is off the fluid's lattice by {axes}: the water it displaces leaves a "
+                             "gap on some faces and crowds others (a 3D box so placed tilted 5 deg); put its faces "
+                             "on the fluid's lattice (multiples of dp from a fluid block's corner)")
         return lines
 
     # -- what bodies.csv holds ----------------------------------------------------------------
