@@ -129,12 +129,12 @@ class ProbeRecorder(Callback):
     """Samples every probe of the case at a fixed interval of simulated time, and the state of
     each rigid body (bodies.csv: Bodies.COLUMNS, one row per body and sample)."""
 
-    def __init__(self, probes, interval: float, out: Path | None):
+    def __init__(self, probes, interval: float, out: Path | None, bodies=None):
         self.probes = list(probes)
         self.every = Every(interval)
         self.rows: list[list[float]] = []
+        self.bodies = bodies  # the system's rigid bodies (bodies/coupling.py), or None
         self.body_rows: list[list[float]] = []
-        self._bodies = None
         self.out = Path(out) if out is not None else None
         self.io_s = 0.0
 
@@ -143,9 +143,8 @@ class ProbeRecorder(Callback):
         sim.system.refresh()
         sim.system.note_wall_crossings()
         self.rows.append([sim.t] + [p.sample(sim.system) for p in self.probes])
-        self._bodies = sim.system.bodies
-        if self._bodies is not None:
-            self.body_rows.extend(self._bodies.rows(sim.t))
+        if self.bodies is not None:
+            self.body_rows.extend(self.bodies.rows(sim.t))
         self.io_s += time.perf_counter() - t0
 
     def state(self) -> dict:
@@ -166,8 +165,8 @@ class ProbeRecorder(Callback):
     def save(self) -> None:
         if self.out is not None:
             write_probes_csv(self.out / "probes.csv", [p.name for p in self.probes], self.rows)
-            if self._bodies is not None:
-                write_probes_csv(self.out / "bodies.csv", list(self._bodies.COLUMNS), self.body_rows)
+            if self.bodies is not None:
+                write_probes_csv(self.out / "bodies.csv", list(self.bodies.COLUMNS), self.body_rows)
 
     def finish(self, sim) -> None:
         if self.rows[-1][0] < sim.t:

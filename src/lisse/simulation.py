@@ -177,7 +177,7 @@ class Simulation:
             out_path.mkdir(parents=True, exist_ok=True)
         if progress is None:
             progress = sys.stderr.isatty()
-        recorder = ProbeRecorder(case.probes, case.probe_every or case.t_end / 300.0, out_path)
+        recorder = ProbeRecorder(case.probes, case.probe_every or case.t_end / 300.0, out_path, self.system.bodies)
         self.callbacks = [recorder]
         writer = None
         if out_path is not None:

@@ -67,9 +67,6 @@ class System:
         g3 = np.zeros(3)
         g3[:dim] = case.gravity
         self.bodies = self._bodies(g3) if case.bodies else None  # rigid bodies the flow moves (bodies/)
-        self._body_radius = [float(np.sqrt(np.sum((self.particles.x[self.particles.motion == self._first_body + k]
-                                                    - m.c0) ** 2, axis=1)).max()) + dp
-                             for k, m in enumerate(self.motions[self._first_body:])]  # bounding spheres [m]
         self.n_fluid0 = int(np.sum(self.particles.kind == FLUID))
         self.n_wall = int(np.sum(self.particles.kind == WALL))
         lo, hi = self._domain()
@@ -517,7 +514,7 @@ class System:
             x = xf
             if k >= n_walls:  # a body: only the fluid within its bounding sphere
                 m = self._motion_of[k]
-                near = np.sum((xf - m.c) ** 2, axis=1) < self._body_radius[k - n_walls] ** 2
+                near = np.sum((xf - m.c) ** 2, axis=1) < m.radius**2
                 cand, x = fluid[near], xf[near]
             x = self.to_wall_frame(k, x)
             hit = w.penetrated(x, self.dp) if isinstance(w, Tank) else w.contains(x)

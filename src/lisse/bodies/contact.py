@@ -23,7 +23,7 @@ pulls (max(0, ...)). Units: N, m, s, kg.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit, prange
@@ -42,6 +42,22 @@ def _partner(j, kind, motion, first):
     return 0 if motion[j] < first else motion[j] - first + 1
 
 
+@njit(cache=True, inline="always")
+def _contact(i, j, x, kind, motion, first, d02):
+    """(p, r0, r1, r2, rr) of particle j as a contact partner of body particle i: p its
+    solid (_partner), -1 where j is fluid, of i's own body, or not closer than sqrt(d02)."""
+    p = _partner(j, kind, motion, first)
+    if p < 0 or motion[j] == motion[i]:
+        return -1, 0.0, 0.0, 0.0, 0.0
+    r0 = x[i, 0] - x[j, 0]
+    r1 = x[i, 1] - x[j, 1]
+    r2 = x[i, 2] - x[j, 2]
+    rr = r0 * r0 + r1 * r1 + r2 * r2
+    if rr >= d02 or rr == 0.0:
+        return -1, 0.0, 0.0, 0.0, 0.0
+    return p, r0, r1, r2, rr
+
+
 @njit(cache=True, parallel=True)
 def contact_counts(sel, x, kind, motion, first, cells, start, nx, ny, dtag, reach, d0, cnt):
     """cnt[k, p]: the particles of partner p (_partner) within d0 [m] of the selected body
@@ -58,14 +74,8 @@ def contact_counts(sel, x, kind, motion, first, cells, start, nx, ny, dtag, reac
             for dy in range(-ry, ry + 1):
                 j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
-                    p = _partner(j, kind, motion, first)
-                    if p < 0 or motion[j] == motion[i]:
-                        continue
-                    r0 = x[i, 0] - x[j, 0]
-                    r1 = x[i, 1] - x[j, 1]
-                    r2 = x[i, 2] - x[j, 2]
-                    rr = r0 * r0 + r1 * r1 + r2 * r2
-                    if 0.0 < rr < d02:
+                    p = _contact(i, j, x, kind, motion, first, d02)[0]
+                    if p >= 0:
                         cnt[k, p] += 1
 
 
@@ -95,14 +105,8 @@ def contact_forces(sel, x, v, kind, motion, first, pairs, mu, zeta, cells, start
             for dy in range(-ry, ry + 1):
                 j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
                 for j in range(j0, j1):
-                    p = _partner(j, kind, motion, first)
-                    if p < 0 or motion[j] == motion[i]:
-                        continue
-                    r0 = x[i, 0] - x[j, 0]
-                    r1 = x[i, 1] - x[j, 1]
-                    r2 = x[i, 2] - x[j, 2]
-                    rr = r0 * r0 + r1 * r1 + r2 * r2
-                    if rr >= d02 or rr == 0.0:
+                    p, r0, r1, r2, rr = _contact(i, j, x, kind, motion, first, d02)
+                    if p < 0:
                         continue
                     r = rr**0.5
                     dmax = max(dmax, d0 - r)
@@ -130,13 +134,22 @@ def damping_ratio(restitution: float) -> float:
 class Contact:
     """The contact model (the module docstring): the time step at rest dt0 [s], the contact
     distance d0 [m] (dp), the bodies' masses [kg] and damping ratios, the first body's motion
-    index."""
+    index; mu[a, p], each contact's mass (body a against a wall, p = 0, or against body p - 1),
+    follows from the masses."""
 
     dt0: float
     d0: float
     masses: np.ndarray
     zetas: np.ndarray
     first: int
+    mu: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        m = np.asarray(self.masses, float)
+        mu = np.empty((len(m), len(m) + 1))
+        mu[:, 0] = m
+        mu[:, 1:] = m[:, None] * m[None, :] / (m[:, None] + m[None, :])
+        object.__setattr__(self, "mu", mu)
 
     @property
     def omega(self) -> float:
@@ -156,11 +169,7 @@ class Contact:
         if not pairs.any():
             out[:] = 0.0
             return 0.0
-        m = self.masses
-        mu = np.empty((nb, nb + 1))
-        mu[:, 0] = m
-        mu[:, 1:] = m[:, None] * m[None, :] / (m[:, None] + m[None, :])
         deep = np.zeros(len(idx))
-        contact_forces(idx, view.x, view.v, view.kind, view.motion, self.first, np.maximum(pairs, 1.0), mu,
+        contact_forces(idx, view.x, view.v, view.kind, view.motion, self.first, np.maximum(pairs, 1.0), self.mu,
                        self.zetas, *args, self.omega, out, deep)
         return float(deep.max(initial=0.0))

@@ -7,22 +7,23 @@ The force on a body is the sum over its particles i of the scheme's wall force
 artificial viscosity), so the fluid receives exactly the opposite of what the body does
 (Monaghan 2005, section 7; the floating objects of DualSPHysics, Canelas et al. 2015, sum the
 same pair terms). The torque is sum_i (x_i - c) x F_i. Gravity adds M g at the centre of mass.
-The body's particles are dynamic boundary particles (their density from the continuity
-equation), placed and given their velocity from the body's state after each drift and kick
-(bodies/rigid_motion.py).
+The body's particles are wall particles of its treatment (dynamic: their density from the
+continuity equation; ghost: their pressure extrapolated from the fluid, with the body's
+acceleration), placed and given their velocity from the body's state after each drift and kick
+(Bodies.place, bodies/rigid_motion.py).
 
 Added mass: the coupling is explicit (the force of the last rates moves the body in the next
 step, as the fluid's own pair forces do). A body lighter than the fluid gets an acceleration
 from pressure that the fluid it pushes answers a step later; with the small steps of a weakly
-compressible scheme (the acoustic CFL) this stays stable for the densities tested here (500 and
-1000 kg/m^3 in water). Bodies much lighter than the fluid (below about 0.1 rho0) are untested.
+compressible scheme (the acoustic CFL) this stays stable for the densities tested here (500 to
+2000 kg/m^3 in water). Bodies lighter than 500 kg/m^3 in water are untested.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from .contact import Contact
-from .rigid_motion import RigidMotion
+from .rigid_motion import RigidMotion, cross
 
 
 def lattice_offset(body: np.ndarray, fluid: np.ndarray, dp: float) -> np.ndarray:
@@ -49,15 +50,6 @@ def draft_at_rest(heights: np.ndarray, dp: float, dim: int, displaced: float) ->
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if volume(mid) < displaced else (lo, mid)
     return 0.5 * (lo + hi) - bottom
-
-
-def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise a x b of (n, 3) arrays."""
-    out = np.empty_like(b)
-    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    return out
 
 
 class Bodies:
@@ -88,7 +80,7 @@ class Bodies:
             out += pushed
         nb = len(self.motions)
         c = np.array([m.c for m in self.motions])
-        tq = _cross_rows(view.x[idx] - c[which], out)  # each particle's torque about its body's centre
+        tq = cross(view.x[idx] - c[which], out)  # each particle's torque about its body's centre
         forces = np.stack([np.bincount(which, out[:, d], nb) for d in range(3)], axis=1)
         torques = np.stack([np.bincount(which, tq[:, d], nb) for d in range(3)], axis=1)
         for k, m in enumerate(self.motions):
@@ -106,10 +98,10 @@ class Bodies:
         w = np.array([m.omega for m in self.motions])[k]
         r = np.einsum("nij,nj->ni", R, ps.body_x[sel] - c0[k])
         ps.x[sel] = c[k] + r
-        ps.v[sel] = np.array([m.u for m in self.motions])[k] + _cross_rows(w, r)
+        ps.v[sel] = np.array([m.u for m in self.motions])[k] + cross(w, r)
         if wall_acc is not None:
             a = np.array([m.force * m.free / m.mass for m in self.motions])[k]
-            wall_acc[sel] = a + _cross_rows(w, _cross_rows(w, r))
+            wall_acc[sel] = a + cross(w, cross(w, r))
         if mirror is not None:
             mirror[sel] = np.einsum("nij,nj->ni", R, ps.body_mirror[sel])
 
@@ -140,6 +132,7 @@ class Bodies:
         dim, dp = case.dim, case.dp
         per = " per m of span" if dim == 2 else ""
         lines = []
+        fluid = ps.x[ps.kind == 0, :dim]
         for k, m in enumerate(self.motions):
             pts = ps.x[ps.motion == self.first + k]
             volume = len(pts) * dp**dim
@@ -155,7 +148,7 @@ class Bodies:
             else:
                 line += "; sinks" if rho_b > case.rho0 else "; neutrally buoyant"
             lines.append(line)
-            off = lattice_offset(pts[:, :dim], ps.x[ps.kind == 0, :dim], dp)
+            off = lattice_offset(pts[:, :dim], fluid, dp)
             if off.max() > 0.1:
                 axes = ", ".join(f"{off[d]:.2g} dp along {'xyz'[d]}" for d in range(dim) if off[d] > 0.1)
                 lines.append(f"note: body {k} is off the fluid's lattice by {axes}: the water it displaces leaves a "

@@ -6,9 +6,10 @@ metre of span in 2D, where only L_z is used). omega = R I_b^-1 R^T L, with R the
 and I_b the inertia about c in the body's t = 0 orientation.
 
 The body's particles sit at x = c + R (X - c0) and move at u + omega x (x - c), X their
-positions at t = 0 and c0 the centre of mass then: the same protocol as a prescribed motion
-(boundaries/motion.py: position, velocity, to_body, rotate_vectors), so the wall treatments,
-probes that follow a wall and the wall-crossing count see a body as a moving wall.
+positions at t = 0 and c0 the centre of mass then (Bodies.place puts every body's particles
+there at once). `position`, `velocity` and `to_body` answer as a prescribed motion does
+(boundaries/motion.py), so probes that follow a wall and the wall-crossing count see a body as a
+moving wall; `radius` bounds its particles' distance from the centre [m].
 
 Time integration: the kick-drift-kick leapfrog of the fluid (integrators/leapfrog.py), applied
 to (c, u) and (q, L) with the force F and torque T of the last rates:
@@ -52,12 +53,12 @@ def _turn(q: np.ndarray, omega: np.ndarray, dt: float) -> np.ndarray:
 
 
 def cross(w: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """w x r for one vector w (3,) and rows r (n, 3) (np.cross costs 30 us a call in its axis
-    handling: a step calls it several times a body)."""
+    """w x r for rows r (n, 3) and one vector w (3,) or rows w (n, 3) (np.cross costs 30 us a
+    call in its axis handling: a step calls it several times a body)."""
     out = np.empty_like(r)
-    out[:, 0] = w[1] * r[:, 2] - w[2] * r[:, 1]
-    out[:, 1] = w[2] * r[:, 0] - w[0] * r[:, 2]
-    out[:, 2] = w[0] * r[:, 1] - w[1] * r[:, 0]
+    out[:, 0] = w[..., 1] * r[:, 2] - w[..., 2] * r[:, 1]
+    out[:, 1] = w[..., 2] * r[:, 0] - w[..., 0] * r[:, 2]
+    out[:, 2] = w[..., 0] * r[:, 1] - w[..., 1] * r[:, 0]
     return out
 
 
@@ -97,9 +98,8 @@ class RigidMotion:
         w = np.asarray(omega, float)
         if dim == 2:
             w = np.array([0.0, 0.0, w[2]])
-        self.L = self.inertia @ w if self.turns else np.zeros(3)
-        if dim == 2:
-            self.L = np.array([0.0, 0.0, self.inertia[2, 2] * w[2]]) if self.turns else np.zeros(3)
+        self.L = self.inertia @ w if self.turns else np.zeros(3)  # 2D: (0, 0, I_zz w_z), I_xz = I_yz = 0
+        self.radius = float(np.sqrt(np.sum((np.asarray(points, float) - self.c0) ** 2, axis=1)).max()) + dp
         self.force = np.zeros(3)  # of the last rates, gravity included [N]
         self.torque = np.zeros(3)  # about c [N m]
         self.load = np.zeros(3)  # the same, whole: held dofs not zeroed
@@ -143,18 +143,8 @@ class RigidMotion:
             return np.broadcast_to(self.u, np.shape(X)).copy()
         return self.u + cross(self.omega, (np.asarray(X, float) - self.c0) @ self.R.T)
 
-    def acceleration(self, X, t=None):
-        """The acceleration of the body's points [m/s^2]: that of the centre, F / M, and the
-        centripetal term omega x (omega x r) (the angular acceleration's term left out)."""
-        r = (np.asarray(X, float) - self.c0) @ self.R.T
-        w = self.omega
-        return self.force * self.free / self.mass + cross(w, cross(w, r))
-
     def to_body(self, x, t=None):
         return self.c0 + (np.asarray(x, float) - self.c) @ self.R
-
-    def rotate_vectors(self, vec, t=None):
-        return np.asarray(vec, float) @ self.R.T
 
     def reach(self) -> float:
         return 0.0  # a body moves within the domain; it is not taken out when it leaves

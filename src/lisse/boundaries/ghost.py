@@ -85,7 +85,7 @@ class GhostWall(WallTreatment):
 
     name = "ghost"
     flag = "ghost"
-    carries_bodies = True  # a body's acceleration enters its wall pressure (RigidMotion.acceleration)
+    carries_bodies = True  # a body's acceleration enters its wall pressure (Bodies.place sets wall_acc)
     reads = ("ghost", "wall_acc")
 
     def add_fields(self, ps) -> None:

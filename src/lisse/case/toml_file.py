@@ -99,6 +99,13 @@ def _vector(where: str, value, dim: int) -> tuple:
     return tuple(_typed(f"{where}[{k}]", v, float) for k, v in enumerate(value))
 
 
+def _names(where: str, value, example: str) -> tuple:
+    """A list of strings (axis names, field names, degrees of freedom) as a tuple."""
+    if not isinstance(value, list) or not all(isinstance(a, str) for a in value):
+        raise CaseError(f"{where}: got {value!r}; allowed: a list of {example}")
+    return tuple(value)
+
+
 def _table(where: str, value, keys: set) -> dict:
     if not isinstance(value, dict):
         raise CaseError(f"{where}: got {value!r}; allowed: a table with keys {', '.join(sorted(keys))}")
@@ -352,15 +359,10 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     if "domain" in data:
         kw["domain"] = _box("domain", data["domain"], dim, Box)
     if "periodic" in data:
-        per = data["periodic"]
-        if not isinstance(per, list) or not all(isinstance(a, str) for a in per):
-            raise CaseError(f"periodic: got {per!r}; allowed: a list of axis names, e.g. [\"x\"]")
-        kw["periodic"] = tuple(per)
+        kw["periodic"] = _names("periodic", data["periodic"], "axis names, e.g. [\"x\"]")
     if "frame_fields" in data:
-        ff = data["frame_fields"]
-        if not isinstance(ff, list) or not all(isinstance(a, str) for a in ff):
-            raise CaseError(f"frame_fields: got {ff!r}; allowed: a list of field names, e.g. [\"velocity\", \"pressure\"]")
-        kw["frame_fields"] = tuple(ff)
+        kw["frame_fields"] = _names("frame_fields", data["frame_fields"],
+                                    "field names, e.g. [\"velocity\", \"pressure\"]")
     probes = tuple(_probe(f"probe[{k}]", t, dim) for k, t in enumerate(_list_of_tables(data, "probe")))
     names = [p.name for p in probes]
     if len(set(names)) != len(names):
@@ -378,10 +380,7 @@ def _body(where: str, t: dict, dim: int, base: Path):
     if "omega" in t:
         args["omega"] = _vector(f"{where}.omega", t["omega"], 3) if dim == 3 else _typed(f"{where}.omega", t["omega"], float)
     if "fixed" in t:
-        f = t["fixed"]
-        if not isinstance(f, list) or not all(isinstance(a, str) for a in f):
-            raise CaseError(f"{where}.fixed: got {f!r}; allowed: a list of names, e.g. [\"x\", \"rotation\"]")
-        args["fixed"] = tuple(f)
+        args["fixed"] = _names(f"{where}.fixed", t["fixed"], "names, e.g. [\"x\", \"rotation\"]")
     if "boundary" in t:
         args["boundary"] = _typed(f"{where}.boundary", t["boundary"], str)
     return Body(_shape(where, t, dim, base), **args)
