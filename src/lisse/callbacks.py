@@ -232,8 +232,9 @@ class Progress(Callback):
         eta = el * (1 - frac) / frac if frac > 0 else float("nan")
         width = 24
         bar = "#" * int(frac * width) + "-" * (width - int(frac * width))
+        note = sim.scheme.progress_note()  # an implicit scheme's iterations a step
         self.stream.write(f"\r[{bar}] t = {sim.t:.4g}/{sim.case.t_end:g} s  dt = {sim.dt:.3g} s  "
-                          f"{rate:.0f} steps/s  ETA {_hms(eta)}   ")
+                          f"{rate:.0f} steps/s  {note + '  ' if note else ''}ETA {_hms(eta)}   ")
         self.stream.flush()
 
     def finish(self, sim) -> None:

@@ -280,6 +280,7 @@ class Simulation:
             "n_bodies": len(system.bodies) if system.bodies is not None else 0,
             "body_overlap_max_dp": system.bodies.deepest / case.dp if system.bodies is not None else 0.0,
             "threads": self.threads, "lisse_version": __version__,
+            **self.scheme.summary_numbers(),
         }
 
     def _write_escaped(self, out_path) -> None:

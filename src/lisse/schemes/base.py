@@ -37,7 +37,8 @@ meets it:
   from the rows of the last rates, for rigid bodies (where `couples_bodies`).
 - `sound_speed(case)` [m/s] or None, `summary_line(case)` and `preflight(system, report)`:
   what the summary, `lisse run` and `lisse check` say of it, and the time step it expects at
-  rest; `restored(ps)`: after a checkpoint replaced the fields.
+  rest; `restored(ps)`: after a checkpoint replaced the fields; `summary_numbers()` and
+  `progress_note()`: its own numbers for summary.json and the progress bar.
 """
 from __future__ import annotations
 
@@ -135,6 +136,15 @@ class Scheme:
         """What `lisse run` says of the scheme's speed of sound when it starts."""
         c0 = self.sound_speed(case)
         return f"c0 = {c0:.4g} m/s" if c0 is not None else f"scheme {self.name}"
+
+    def summary_numbers(self) -> dict:
+        """The scheme's own numbers for summary.json (an implicit scheme: its solvers' iterations
+        and errors)."""
+        return {}
+
+    def progress_note(self) -> str:
+        """A few words for the progress bar (an implicit scheme: its iterations a step)."""
+        return ""
 
     def restored(self, ps) -> None:
         """After a checkpoint replaced the particle fields: bring the scheme's own state up to date."""

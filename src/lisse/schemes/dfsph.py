@@ -1,0 +1,759 @@
+"""Divergence-free SPH (DFSPH): an incompressible liquid whose time step is set by the flow's
+speed, not by a speed of sound (Bender & Koschier 2017, "Divergence-free SPH for incompressible
+and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one making the
+velocities divergence-free, one removing the density error they would cause.
+
+Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
+its own runs). Measured on the shared 2-core host, beside other runs:
+- dam break at dp = 0.03 m, 1.5 s: 956 steps against WCSPH's 15,233 (16x fewer), front RMS vs
+  Martin & Moyce 7.5 % (WCSPH 9.6 %), 0 escapes, 0 wall crossings, but 21 conjugate-gradient
+  iterations a step: 46.5 us a particle-step against 2.7, so no faster than WCSPH (148 s / 136 s).
+- hydrostatic tank, 10 s: 1,000 steps against about 85,000, floor pressure 1.014 rho0 g H with a
+  standard deviation over [9, 10] s of 9.3 % (WCSPH: within 0.5 %), 0.2 m/s of residual
+  velocity; at density_error = 1e-5 the deviation is 2.5 % (80 iterations a step).
+- one density solve on a still column kicked by gravity for a step (dp = 0.05 m) converges, but
+  leaves kappa between -7.9 and 26 m^2/s^2 (the two-sided target in the bulk pulls as well as
+  pushes) and the floor row still moving down at 0.04-0.086 m/s of the kick's 0.098, alternating
+  particle by particle: a checkerboard mode that changes no density (tests/schemes/test_dfsph.py
+  asserts what holds).
+It needs, before it is registered: no tension and no checkerboard in a still column, a quieter
+still tank (the floor pressure's noise follows the
+solves' tolerance), fewer and cheaper iterations (a per-step list of the pairs' V_j grad W_ij
+instead of the cell rows in every iteration; a multigrid or deflation of A's smoothest mode),
+and the case options (density_error, divergence_error, min_iterations, max_iterations).
+
+Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
+particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
+starting lattice (lattice_sum: 1.0051 for the Wendland C2 kernel at h = 1.5 dp in 2D), so the
+starting lattice is at rest density exactly (with S = 1, still water starts 0.5 % compressed
+everywhere, which the walls do not let the solver undo). The walls are the dynamic treatment's
+layers of particles on the fluid's lattice: boundary particles of Akinci et al. (2012) whose
+volume is known. (Akinci's V_b = 1 / sum_k W_bk over wall particles, made for one irregular
+layer, gives the layer next to the fluid 1.5-1.8 dp^2 in 2D: still water started at 1.10 rho0
+beside the walls.) With grad W_ij = grad_i W(x_i - x_j) [1/m^(d+1)], the pressure acceleration is
+
+  a^p_i = -sum_{j fluid} V_j (kappa_i + kappa_j) grad W_ij - sum_{b wall} V_b kappa_i grad W_ib     (1)
+
+(kappa [m^2/s^2] = p rho0 / rho^2; the wall term is Akinci et al. 2012, eq. 10). It is the
+adjoint of the density's rate D_i(v) = sum_j V_j (v_i - v_j) . grad W_ij (walls with their own
+velocity): sum_i m_i v_i . a^p_i = -m sum_i kappa_i D_i(v), so the pressure does no work on a
+divergence-free flow. (A wall term with 2 kappa_i, the pressure mirrored as a fluid neighbour's,
+breaks this and fed still water about 0.2 m/s of noise.) Its price: the fluid beside a wall
+carries twice the pressure of the wall's load within one support (the wall pressure probes read
+the load, and so rho0 g H; the particles' own pressure there reads up to 2 rho0 g H).
+
+Each solve finds kappa with A kappa = b, A kappa = -dt^2 D(a^p(kappa)) (symmetric, positive
+definite where the free surface holds kappa = 0), by conjugate gradients preconditioned with
+the diagonal dt^2 / alpha_i of A,
+
+  alpha_i = 1 / (|sum_j V_j grad W_ij + sum_b V_b grad W_ib|^2 + sum_{j fluid} |V_j grad W_ij|^2)  [m^2]
+
+(the DFSPH factor, Bender & Koschier 2017 eq. 9), then v += dt a^p(kappa). The density solve's
+b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v* would leave after the step),
+the divergence solve's b_i = dt D_i(v); both stop when the mean |b - A kappa| over the fluid is
+below their tolerance (density_error, divergence_error: fractions of rho0). At the free surface
+a one-sided target, as the papers clamp: particles of the surface itself (rho^ < 0.9 or fewer
+than 60 % of a bulk particle's neighbours) are held at kappa = 0; where a particle's support is
+cut by the surface (h |sum_j V_j grad W_ij| > 0.05 or rho^ < 0.995) only compression is
+corrected (b = max(b, 0)), so splashes are not pulled back. Elsewhere the target is two-sided.
+(Jacobi iterations as in the papers, with the one-sided target everywhere, did not hold still
+water: the relaxed ones took 100 iterations a step in a 41-particle-deep tank, the unrelaxed
+ones diverge with this kernel's 28 neighbours a particle.) The density solve starts from the
+last step's kappa, its negative part removed: conjugate gradients leave the smoothest mode of A
+(a nearly constant kappa) least converged, and started from its own result each step that error
+grew into -700 m^2/s^2 of tension in the dam break. The divergence solve starts from 0.
+
+One step (SPlisHSPlasH's order, one neighbour search a step): sort, densities and alpha at
+x^n; the divergence solve on v^n; the explicit forces a^n (gravity, Monaghan's artificial
+viscosity with the case's alpha and c0 as its dissipation scale, the laminar term of Morris et
+al. 1997 with nu); dt from the flow speed; v* = v^n + dt a^n; the density solve on v*;
+x^{n+1} = x^n + dt v^{n+1} (symplectic Euler). The pressure reported is
+p_i = rho0 rho^_i^2 (kappa_i + kappa_v_i), both solves' stiffnesses (checkpointed as particle
+fields, so a resumed run is the same run). Wall particles do not move by the flow; moving
+walls follow their motion.
+
+Time step: dt = min(cfl h / max|v|, cfl sqrt(h / max|a|), 0.125 h^2 / nu_eff) with
+nu_eff = max(nu, alpha c0 h / (2 (d + 2))) (the artificial viscosity's kinematic viscosity).
+
+Units: SI (x [m], v [m/s], V [m^d], alpha [m^2], kappa [m^2/s^2], p [Pa]).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit, prange
+
+from ..errors import CaseError
+from ..kernels import Kernel, get_kernel
+from ..kernels.dispatch import shape_dfq, shape_f
+from ..neighbours.cell_list import offsets, row_range
+from ..row_ranges import ROWS, serial_rows
+from .base import Scheme
+from .wcsph import _vec3
+
+_FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
+BULK_FRACTION = 0.6  # a free-surface particle has fewer neighbours than this x a bulk particle's
+SURFACE_DENSITY = 0.9  # particles below it are the free surface (kappa = 0)
+FULL_DENSITY = 0.995  # with GAP: a particle whose support is complete (the solves correct it both ways)
+GAP = 0.05  # h |sum_j V_j grad W_ij| above which a particle's support is cut by a free surface
+
+
+@njit(**serial_rows(_FASTMATH))
+def _factor_rows(lo, hi, x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat,
+                 alpha, n_nb, gap):
+    """density_factor for rows lo .. hi - 1."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    tiny = 1e-24 * r2max
+    for i in range(lo, hi):
+        if kind[i] != 0:
+            continue
+        s = 0.0
+        g0 = 0.0  # sum over fluid neighbours of V_j grad W_ij
+        g1 = 0.0
+        g2 = 0.0
+        w0 = 0.0  # the same over wall neighbours
+        w1 = 0.0
+        w2 = 0.0
+        s2 = 0.0
+        nn = 0
+        c = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    r0 = x[i, 0] - x[j, 0]
+                    r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+                    r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr >= r2max:
+                        continue
+                    q = rr**0.5 * inv_h
+                    s += vol[j] * shape_f(kcode, q)
+                    if rr < tiny:
+                        continue
+                    nn += 1
+                    f = vol[j] * fac_g * shape_dfq(kcode, q)  # V_j (dW/dr) / r
+                    if kind[j] == 0:
+                        g0 += f * r0
+                        g1 += f * r1
+                        g2 += f * r2
+                        s2 += f * f * rr
+                    else:
+                        w0 += f * r0
+                        w1 += f * r1
+                        w2 += f * r2
+        rho_hat[i] = s * fac_w
+        # i's own stiffness moves i by -dt k_i (g + 2 w) (eq. 1, walls mirrored) and its fluid
+        # neighbours by dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
+        den = (g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2 + s2
+        alpha[i] = 1.0 / den if den * r2max > 1e-9 else 0.0
+        n_nb[i] = nn
+        gap[i] = ((g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2) ** 0.5 / inv_h
+
+
+@njit(cache=True, parallel=True)
+def density_factor(x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha,
+                   n_nb, gap):
+    """For every fluid particle: rho^ = sum_j V_j W_ij (self included), the DFSPH factor alpha
+    [m^2] and its number of neighbours (self excluded)."""
+    n = x.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _factor_rows(lo, min(lo + ROWS, n), x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g,
+                     inv_h, r2max, rho_hat, alpha, n_nb, gap)
+
+
+@njit(**serial_rows(_FASTMATH))
+def _rate_rows(lo, hi, x, v, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
+    """density_rate for rows lo .. hi - 1."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    tiny = 1e-24 * r2max
+    for i in range(lo, hi):
+        if kind[i] != 0:
+            out[i] = 0.0
+            continue
+        dsum = 0.0
+        c = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    r0 = x[i, 0] - x[j, 0]
+                    vr = (v[i, 0] - v[j, 0]) * r0
+                    rr = r0 * r0
+                    if dim >= 2:
+                        r1 = x[i, 1] - x[j, 1]
+                        vr += (v[i, 1] - v[j, 1]) * r1
+                        rr += r1 * r1
+                    if dim >= 3:
+                        r2 = x[i, 2] - x[j, 2]
+                        vr += (v[i, 2] - v[j, 2]) * r2
+                        rr += r2 * r2
+                    if rr >= r2max or rr < tiny:
+                        continue
+                    dsum += vol[j] * fac_g * shape_dfq(kcode, rr**0.5 * inv_h) * vr
+        out[i] = dsum
+
+
+@njit(cache=True, parallel=True)
+def density_rate(x, v, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
+    """D_i = sum_j V_j (v_i - v_j) . grad W_ij [1/s] for every fluid particle (walls with their own
+    velocity; 0 for wall particles): the rate of change of rho^ the velocities v cause."""
+    n = x.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _rate_rows(lo, min(lo + ROWS, n), x, v, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max,
+                   out)
+
+
+@njit(**serial_rows(_FASTMATH))
+def _pacc_rows(lo, hi, x, kind, vol, k, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
+    """pressure_acceleration for rows lo .. hi - 1."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    tiny = 1e-24 * r2max
+    for i in range(lo, hi):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out[i, 2] = 0.0
+        if kind[i] != 0:
+            continue
+        ki = k[i]
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        c = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    r0 = x[i, 0] - x[j, 0]
+                    r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+                    r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr >= r2max or rr < tiny:
+                        continue
+                    kk = ki + k[j] if kind[j] == 0 else ki  # a wall: the fluid's own stiffness (Akinci et al. 2012)
+                    f = kk * vol[j] * fac_g * shape_dfq(kcode, rr**0.5 * inv_h)
+                    a0 -= f * r0
+                    a1 -= f * r1
+                    a2 -= f * r2
+        out[i, 0] = a0
+        if dim >= 2:
+            out[i, 1] = a1
+        if dim >= 3:
+            out[i, 2] = a2
+
+
+@njit(cache=True, parallel=True)
+def pressure_acceleration(x, kind, vol, k, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
+    """a^p_i of eq. (1) [m/s^2] for the stiffnesses k, for every fluid particle (0 for walls)."""
+    n = x.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _pacc_rows(lo, min(lo + ROWS, n), x, kind, vol, k, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max,
+                   out)
+
+
+@njit(**serial_rows(_FASTMATH))
+def _force_rows(lo, hi, x, v, kind, vol, rho_hat, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h, r2max,
+                avc, beta, nu, eta2_lap, gx, gy, gz, acc, out):
+    """explicit_forces for rows lo .. hi - 1: out[0] max |a|^2, out[1] max mu."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    tiny = 1e-24 * r2max
+    eta2 = 0.01 * h * h
+    a2max = 0.0
+    mumax = 0.0
+    for i in range(lo, hi):
+        if kind[i] != 0:
+            acc[i, 0] = 0.0
+            acc[i, 1] = 0.0
+            acc[i, 2] = 0.0
+            continue
+        a0 = gx
+        a1 = gy
+        a2 = gz
+        ri = rho_hat[i]
+        c = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    r0 = x[i, 0] - x[j, 0]
+                    r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+                    r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr >= r2max or rr < tiny:
+                        continue
+                    u0 = v[i, 0] - v[j, 0]
+                    u1 = v[i, 1] - v[j, 1]
+                    u2 = v[i, 2] - v[j, 2]
+                    vr = u0 * r0 + u1 * r1 + u2 * r2
+                    fab = fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # (dW/dr) / r, <= 0
+                    rj = rho_hat[j] if kind[j] == 0 else 1.0
+                    vj = vol[j]  # m_j / rho0
+                    mu = h * min(vr, 0.0) / (rr + eta2)
+                    if -mu > mumax:
+                        mumax = -mu
+                    # Monaghan's Pi_ij = (-alpha c0 mu + beta mu^2) / rho_ij; m_j / rho_ij = 2 V_j / (rho^_i + rho^_j)
+                    s = -(2.0 * vj / (ri + rj)) * (-avc * mu + beta * mu * mu) * fab
+                    a0 += s * r0
+                    a1 += s * r1
+                    a2 += s * r2
+                    if nu > 0.0:  # Morris et al. (1997): m_j nu (rho_i + rho_j) / (rho_i rho_j) F_ij v_ij
+                        lv = vj * nu * (ri + rj) / (ri * rj) * fab * rr / (rr + eta2_lap)
+                        a0 += lv * u0
+                        a1 += lv * u1
+                        a2 += lv * u2
+        acc[i, 0] = a0
+        acc[i, 1] = a1 if dim >= 2 else 0.0
+        acc[i, 2] = a2 if dim >= 3 else 0.0
+        aa = acc[i, 0] ** 2 + acc[i, 1] ** 2 + acc[i, 2] ** 2
+        if aa > a2max:
+            a2max = aa
+    out[0] = a2max
+    out[1] = mumax
+
+
+@njit(cache=True, parallel=True)
+def explicit_forces(x, v, kind, vol, rho_hat, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h, r2max, avc,
+                    beta, nu, eta2_lap, gx, gy, gz, acc, partial):
+    """The non-pressure acceleration of every fluid particle [m/s^2] (gravity, artificial and
+    laminar viscosity; walls with their own velocity); returns (max |a|^2, max mu) over them."""
+    n = x.shape[0]
+    n_chunks = (n + ROWS - 1) // ROWS
+    for chunk in prange(n_chunks):
+        lo = np.int64(chunk) * ROWS
+        _force_rows(lo, min(lo + ROWS, n), x, v, kind, vol, rho_hat, cells, start, nx, ny, dtag, reach, ktag, fac_g,
+                    inv_h, h, r2max, avc, beta, nu, eta2_lap, gx, gy, gz, acc, partial[chunk])
+    a2 = 0.0
+    mu = 0.0
+    for c in range(n_chunks):
+        a2 = max(a2, partial[c, 0])
+        mu = max(mu, partial[c, 1])
+    return a2, mu
+
+
+@njit(cache=True, parallel=True)
+def _kick_fluid(v, acc, kind, dt):
+    for i in prange(v.shape[0]):
+        if kind[i] == 0:
+            for d in range(3):
+                v[i, d] += dt * acc[i, d]
+
+
+@njit(cache=True, parallel=True)
+def _drift_fluid(x, v, kind, dt):
+    for i in prange(x.shape[0]):
+        if kind[i] == 0:
+            for d in range(3):
+                x[i, d] += dt * v[i, d]
+
+
+@njit(cache=True)
+def _fluid_speed(v, kind):
+    s = 0.0
+    for i in range(v.shape[0]):
+        if kind[i] == 0:
+            s = max(s, v[i, 0] ** 2 + v[i, 1] ** 2 + v[i, 2] ** 2)
+    return s**0.5
+
+
+@njit(**serial_rows(_FASTMATH))
+def _wall_force_rows(lo, hi, sel, x, kind, vol, mass, kappa, kappa_v, cells, start, nx, ny, dtag, reach, ktag, fac_g,
+                     inv_h, r2max, out):
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for s in range(lo, hi):
+        b = sel[s]
+        f0 = 0.0
+        f1 = 0.0
+        f2 = 0.0
+        c = cells[b]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(c, dy, dz, nx, ny, start, reach)
+                for i in range(j0, j1):
+                    if kind[i] != 0:
+                        continue
+                    r0 = x[i, 0] - x[b, 0]
+                    r1 = x[i, 1] - x[b, 1] if dim >= 2 else 0.0
+                    r2 = x[i, 2] - x[b, 2] if dim >= 3 else 0.0
+                    rr = r0 * r0 + r1 * r1 + r2 * r2
+                    if rr >= r2max:
+                        continue
+                    # the fluid particle i gets m_i * (-V_b k_i grad W_ib); the wall the opposite
+                    f = mass[i] * vol[b] * (kappa[i] + kappa_v[i]) * fac_g * shape_dfq(kcode, rr**0.5 * inv_h)
+                    f0 += f * r0
+                    f1 += f * r1
+                    f2 += f * r2
+        out[s, 0] = f0
+        out[s, 1] = f1
+        out[s, 2] = f2
+
+
+@njit(cache=True, parallel=True)
+def _wall_forces(sel, x, kind, vol, mass, kappa, kappa_v, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max,
+                 out):
+    n = sel.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _wall_force_rows(lo, min(lo + ROWS, n), sel, x, kind, vol, mass, kappa, kappa_v, cells, start, nx, ny, dtag,
+                         reach, ktag, fac_g, inv_h, r2max, out)
+
+
+def lattice_sum(kernel, h: float, dp: float, dim: int) -> float:
+    """dp^d sum_j W(x_i - x_j) over a lattice of spacing dp, self included: the summed density of
+    a particle in the bulk of the starting lattice, over rho0 (1.0052 for the Wendland C2 kernel
+    at h = 1.5 dp in 2D). The volumes are divided by it, so the starting lattice is at rest
+    density: taken as 1, still water is 0.5 % compressed everywhere, which walls do not let the
+    density solver undo (it diverged)."""
+    from ..geometry import lattice
+
+    r = kernel.radius(h)
+    k = int(np.ceil(r / dp)) + 1
+    pts = lattice([-k * dp] * dim, [k * dp] * dim, dp)
+    centre = pts[np.argmin(np.sum(pts**2, axis=1))]
+    return float(dp**dim * np.sum(kernel.w(np.sqrt(np.sum((pts - centre) ** 2, axis=1)), h, dim)))
+
+
+@dataclass
+class SolveStats:
+    """Iterations and errors of one solver over a run: the summary's numbers."""
+
+    steps: int = 0
+    iterations: int = 0
+    most: int = 0
+    unconverged: int = 0  # steps that reached max_iterations above the tolerance
+    last_error: float = 0.0
+    worst_error: float = 0.0  # the largest mean error a solve ended with
+
+    def add(self, iterations: int, error: float, converged: bool) -> None:
+        self.steps += 1
+        self.iterations += iterations
+        self.most = max(self.most, iterations)
+        self.unconverged += not converged
+        self.last_error = error
+        self.worst_error = max(self.worst_error, error)
+
+    def numbers(self, prefix: str) -> dict:
+        return {f"{prefix}_iterations_mean": self.iterations / self.steps if self.steps else 0.0,
+                f"{prefix}_iterations_max": self.most, f"{prefix}_unconverged_steps": self.unconverged,
+                f"{prefix}_error_max": self.worst_error}
+
+
+@dataclass
+class DFSPH(Scheme):
+    """The divergence-free incompressible scheme: its solvers and its own step.
+
+    kernel, h [m], rho0 [kg/m^3], dim, gravity (3-vector, m/s^2), alpha, beta, c0 [m/s] (the
+    artificial viscosity's scale), nu [m^2/s] (laminar viscosity, 0: none), cfl, density_error
+    and divergence_error (the solvers' tolerances, fractions), min_iterations, max_iterations.
+    """
+
+    kernel: Kernel
+    h: float
+    rho0: float
+    dim: int
+    gravity: np.ndarray
+    alpha_av: float = 0.02
+    beta: float = 0.0
+    c0: float = 0.0
+    nu: float = 0.0
+    cfl: float = 0.2
+    density_error: float = 1e-4
+    divergence_error: float = 1e-3
+    min_iterations: int = 2
+    max_iterations: int = 100
+    density_stats: SolveStats = field(default_factory=SolveStats)
+    divergence_stats: SolveStats = field(default_factory=SolveStats)
+
+    name = "dfsph"
+    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0")
+    wall_treatments = ("dynamic",)
+    reads = ("v", "rho", "mass", "kind")
+
+    def __post_init__(self):
+        self.gravity = np.asarray(self.gravity, dtype=float)
+        self._ktag = self.kernel.tag(self.dim)
+        self._dtag = (0,) * self.dim
+        sig = self.kernel.sigma_d(self.dim)
+        self._fac_w = sig / self.h**self.dim
+        self._fac_g = sig / self.h ** (self.dim + 2)
+        self._n = -1
+        self._dt = None  # the last step's dt [s] (the divergence solve's)
+        self.min_neighbours = 0
+        self.lattice_sum = 1.0
+
+    # -- the case ---------------------------------------------------------------------------
+    @classmethod
+    def from_case(cls, case, treatments) -> "DFSPH":
+        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")
+                if hasattr(case, k)}  # the solvers' options, once the case model has them
+        return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim,
+                   gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
+                   nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, **opts)
+
+    @classmethod
+    def validate(cls, case) -> None:
+        def bad(name, value, allowed):
+            raise CaseError(f"{name}: got {value!r}; allowed: {allowed}")
+
+        if case.integrator != "leapfrog":
+            bad("integrator", case.integrator, "leapfrog (the default) with scheme = 'dfsph': the scheme takes its own "
+                "step (symplectic Euler around its pressure solves); leave integrator unset")
+        if case.periodic:
+            bad("periodic", list(case.periodic), "no periodic axes with scheme = 'dfsph' (not built yet)")
+        if case.diffusivity > 0:
+            bad("diffusivity", case.diffusivity, "0 with scheme = 'dfsph' (heat conduction is not built into it yet)")
+        if case.c0 is None and case.g_norm == 0 and case.alpha > 0:
+            bad("c0", None, "a speed with alpha > 0 and no gravity (the artificial viscosity's scale), or alpha = 0")
+        for k, b in enumerate(case.fluids):
+            if b.density is not None and b.density != case.rho0:
+                bad(f"fluids[{k}].density", b.density, f"rho0 ({case.rho0}) with scheme = 'dfsph' (one phase)")
+            if b.pressure is not None:
+                bad(f"fluids[{k}].pressure", b.pressure, "unset with scheme = 'dfsph' (pressure is the solver's)")
+
+    @staticmethod
+    def sound_speed(case):
+        return None
+
+    @staticmethod
+    def initial_density(p, rho_block: float) -> np.ndarray:
+        """Incompressible: every block starts at its rest density, whatever its pressure."""
+        return np.full(np.shape(p), float(rho_block))
+
+    def init_fields(self, ps, pressure) -> None:
+        for name in ("kappa", "kappa_v"):  # the solves' stiffness sums: their warm starts (checkpointed)
+            if name not in ps.fields:
+                ps.add_field(name, np.zeros(ps.n))
+
+    @staticmethod
+    def density_bounds(rho0: float) -> tuple[float, float]:
+        """Summed densities: a lone splash particle has about 0.25 rho0 (its own kernel's
+        weight); an incompressible fluid is never compressed by more than a few %."""
+        return 0.05 * rho0, 1.5 * rho0
+
+    @property
+    def radius(self) -> float:
+        return self.kernel.radius(self.h)
+
+    @property
+    def evaluations_per_step(self) -> int:
+        return 1
+
+    def setup(self, system, integrator) -> None:
+        self.integrator = None  # the scheme takes its own step
+        self.min_neighbours = int(BULK_FRACTION * system.bulk_neighbours)
+        self.lattice_sum = lattice_sum(self.kernel, self.h, system.dp, self.dim)
+        self.init_fields(system.particles, None)
+
+    # -- buffers ----------------------------------------------------------------------------
+    def _buffers(self, n: int) -> None:
+        if n != self._n:
+            self.vol = np.zeros(n)
+            self.rho_hat = np.ones(n)
+            self.alpha = np.zeros(n)
+            self.n_nb = np.zeros(n, dtype=np.int32)
+            self.gap = np.zeros(n)
+            self.d = np.zeros(n)
+            self.q = np.zeros(n)
+            self.acc_p = np.zeros((n, 3))
+            self.acc = np.zeros((n, 3))
+            self.p = np.zeros(n)
+            self.partial = np.zeros((n + ROWS - 1) // ROWS + 1)
+            self.partial2 = np.zeros(((n + ROWS - 1) // ROWS + 1, 2))
+            self._n = n
+
+    def _prepare(self, system) -> None:
+        """Sort, and the volumes, densities and factors at the current positions."""
+        system.sort()
+        ps = system.particles
+        self._buffers(ps.n)
+        cells, start, nx, ny, dim, reach = system.cell_list.args
+        h = self.h
+        r2 = self.radius**2
+        np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=self.vol)
+        density_factor(ps.x, ps.kind, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_w,
+                       self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap)
+        fluid = ps.kind == 0
+        ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
+        self._n_fluid = max(int(fluid.sum()), 1)
+        # the free surface, held at zero pressure: a support short of its rest density or of neighbours
+        self.free = fluid & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
+        self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
+
+    def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
+        """One solver's preconditioned conjugate gradients for the stiffnesses kappa of eq. (1)
+        that remove the predicted compression b of the current velocities: A kappa = b with
+        A kappa = -dt^2 D(a^p(kappa)) (symmetric: the pressure force is the adjoint of the
+        density's rate), b = max(rho^ + dt D(v) - 1, 0) (density solver) or max(dt D(v), 0)
+        (divergence solver), the free-surface particles held at kappa = 0; preconditioned by
+        the diagonal dt^2 / alpha; started from the last step's kappa (warm start). Then
+        v += dt a^p(kappa). Returns (iterations, mean |residual| reached, converged): the
+        residual is the compression left, a fraction of rho0."""
+        ps = system.particles
+        cells, start, nx, ny, dim, reach = system.cell_list.args
+        kappa = ps.kappa_v if divergence else ps.kappa
+        tol = self.divergence_error if divergence else self.density_error
+        least = 1 if divergence else self.min_iterations
+        h, r2 = self.h, self.radius**2
+        args = (cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / h, r2)
+        free = self.free
+        d = self.d
+        density_rate(ps.x, ps.v, ps.kind, self.vol, *args, d)
+        if divergence:  # the rate of compression, both ways: the velocities become divergence-free
+            b = dt * d
+        else:  # the compression: both ways where the support is complete, else only compression
+            b = self.rho_hat + dt * d - 1.0
+            np.maximum(b, 0.0, out=b, where=~self.full)
+        b[~free] = 0.0
+        acc = self.acc_p
+
+        def apply(k, out):  # A k, and a^p(k) into acc
+            pressure_acceleration(ps.x, ps.kind, self.vol, k, *args, acc)
+            density_rate(ps.x, acc, ps.kind, self.vol, *args, out)
+            out *= -dt * dt
+            out[~free] = 0.0
+            return out
+
+        x = kappa
+        if divergence:  # the divergence solve starts from 0 (warm-started it did no better)
+            x[:] = 0.0
+        else:  # the density solve from the last step's kappa, without tension: see the module's docstring
+            np.maximum(x, 0.0, out=x)
+        x[~free] = 0.0
+        r = b - apply(x, self.q)
+        a_total = acc.copy()  # a^p(x), kept up to date with x
+        m = self.alpha * (1.0 / (dt * dt))
+        z = m * r
+        p = z.copy()
+        rz = float(r @ z)
+        n = self._n_fluid
+        err = float(np.abs(r).sum()) / n
+        it = 0
+        while (err > tol or it < least) and it < self.max_iterations and rz > 0.0:
+            q = apply(p, self.q)
+            pq = float(p @ q)
+            if not pq > 0.0:
+                break
+            a = rz / pq
+            x += a * p
+            a_total += a * acc
+            r -= a * q
+            err = float(np.abs(r).sum()) / n
+            z = m * r
+            rz_new = float(r @ z)
+            p *= rz_new / rz
+            p += z
+            rz = rz_new
+            it += 1
+        fluid = ps.kind == 0
+        ps.v[fluid] += dt * a_total[fluid]
+        return it, err, err <= tol
+
+    # -- the step ---------------------------------------------------------------------------
+    def step(self, system, t: float, dt_max: float) -> float:
+        ps = system.particles
+        self._prepare(system)
+        cells, start, nx, ny, dim, reach = system.cell_list.args
+        h = self.h
+        if self._dt is None:  # the first step: the divergence solve takes the step the speeds and gravity allow
+            self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0, dt_max)
+        self.divergence_stats.add(*self._solve(system, self._dt, True))
+        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.vol, self.rho_hat, cells, start, nx, ny, self._dtag, reach,
+                                 self._ktag, self._fac_g, 1.0 / h, h, self.radius**2, self.alpha_av * self.c0,
+                                 self.beta, self.nu, 1e-6 * h * h, *self.gravity, self.acc, self.partial2)
+        dt = self._limit(_fluid_speed(ps.v, ps.kind), a2, mu, dt_max)
+        _kick_fluid(ps.v, self.acc, ps.kind, dt)
+        self.density_stats.add(*self._solve(system, dt, False))
+        _drift_fluid(ps.x, ps.v, ps.kind, dt)
+        system.constrain(t + dt)
+        self._dt = dt
+        return dt
+
+    def _limit(self, v_max: float, a2: float, mu: float, dt_max: float) -> float:
+        """dt = min(cfl h / v_max, cfl sqrt(h / |a|_max), 0.125 h^2 / nu_eff, dt_max)."""
+        h, cfl = self.h, self.cfl
+        dt = dt_max
+        if v_max > 0:
+            dt = min(dt, cfl * h / v_max)
+        if a2 > 0:
+            dt = min(dt, cfl * math.sqrt(h / math.sqrt(a2)))
+        nu = max(self.nu, self.alpha_av * self.c0 * h / (2 * (self.dim + 2)))
+        if nu > 0:
+            dt = min(dt, 0.125 * h * h / nu)
+        return dt
+
+    def state(self) -> dict:
+        return {"dt": self._dt, "density": vars(self.density_stats).copy(),
+                "divergence": vars(self.divergence_stats).copy()}
+
+    def set_state(self, state: dict) -> None:
+        self._dt = state.get("dt")
+        self.density_stats = SolveStats(**state.get("density", {}))
+        self.divergence_stats = SolveStats(**state.get("divergence", {}))
+
+    # -- output, probes, checks ---------------------------------------------------------------
+    def update_pressure(self, ps) -> None:
+        """p_i = rho0 rho^_i^2 (kappa_i + kappa_v_i) [Pa] for fluid particles, from the last step's
+        solves (the stiffness sums of eq. 1); wall particles: 0."""
+        self._buffers(ps.n)
+        fluid = ps.kind == 0
+        rh = ps.rho / self.rho0
+        self.p[:] = np.where(fluid, self.rho0 * rh * rh * (ps.kappa + ps.kappa_v), 0.0)
+
+    def wall_forces(self, view, cl, selection, p, out) -> None:
+        """The pressure force (n, 3) [N] of the fluid on the selected wall particles: the
+        opposite of the wall term of eq. (1) on each fluid neighbour, with the last solves'
+        stiffnesses and the wall volumes of the last step."""
+        cells, start, nx, ny, dim, reach = cl.args
+        ps = view
+        if self._n != ps.n:
+            out[:] = np.nan
+            return
+        f = np.zeros((len(selection), 3))
+        _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, self.vol, ps.mass, ps.kappa, ps.kappa_v,
+                     cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h, self.radius**2, f)
+        out[:] = f
+
+    def summary_numbers(self) -> dict:
+        return {**self.density_stats.numbers("density"), **self.divergence_stats.numbers("divergence"),
+                "density_error": self.density_error, "divergence_error": self.divergence_error}
+
+    def progress_note(self) -> str:
+        d, v = self.density_stats, self.divergence_stats
+        return f"iters {d.iterations / max(d.steps, 1):.1f}+{v.iterations / max(v.steps, 1):.1f}"
+
+    def summary_line(self, case) -> str:
+        return (f"dfsph: incompressible, density error <= {100 * self.density_error:g} %, divergence error <= "
+                f"{100 * self.divergence_error:g} %")
+
+    def restored(self, ps) -> None:
+        self._n = -1
+
+    def preflight(self, system, report) -> float:
+        """The step the flow's expected speed allows: cfl h / sqrt(2 g H) (the dam-break front's
+        speed), or the initial speed, within the force and viscous limits."""
+        case = system.case
+        ps = system.particles
+        fluid = ps.kind == 0
+        v_init = float(np.sqrt((ps.v[fluid] ** 2).sum(axis=1)).max(initial=0.0))
+        v_col = math.sqrt(2 * case.g_norm * case.depth)
+        v_exp = max(v_col, v_init, system.wall_speed)
+        report.numbers.update(v_expected=v_exp)
+        report.lines.append(f"dfsph: time step from the flow speed, expected largest speed {v_exp:.3g} m/s "
+                            f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}); "
+                            f"tolerances: density {100 * self.density_error:g} %, divergence "
+                            f"{100 * self.divergence_error:g} %, {self.min_iterations}-{self.max_iterations} iterations")
+        return self._limit(v_exp, case.g_norm**2, 0.0, math.inf)

@@ -1,0 +1,179 @@
+"""The incompressible scheme's building blocks (schemes/dfsph.py, not registered yet: each test
+registers it for itself): rest density of the starting lattice, the pressure force as the
+adjoint of the density's rate (no work on a divergence-free flow), the solve's matrix symmetric
+and positive, the density prediction of second order, one solve to its tolerance on a still
+column, a coarse dam break against Martin & Moyce, and an exact resume."""
+import numpy as np
+import pytest
+
+import lisse
+from lisse.schemes import SCHEMES
+from lisse.schemes.dfsph import DFSPH, density_rate, lattice_sum, pressure_acceleration
+from lisse.validate.reference import dam_break_front_error
+
+
+@pytest.fixture
+def dfsph():
+    SCHEMES["dfsph"] = DFSPH
+    yield DFSPH
+    del SCHEMES["dfsph"]
+
+
+def _prepared(name="hydrostatic", **kw):
+    """A Simulation of the case under dfsph with its densities and factors at t = 0."""
+    sim = lisse.Simulation(lisse.builtin_case(name, scheme="dfsph", **kw))
+    sim.scheme._prepare(sim.system)
+    return sim
+
+
+def _operators(sim):
+    sy, sc = sim.system, sim.scheme
+    ps = sy.particles
+    cells, start, nx, ny, dim, reach = sy.cell_list.args
+    args = (cells, start, nx, ny, sc._dtag, reach, sc._ktag, sc._fac_g, 1.0 / sc.h, sc.radius**2)
+
+    def acc(k):
+        out = np.zeros((ps.n, 3))
+        pressure_acceleration(ps.x, ps.kind, sc.vol, k, *args, out)
+        return out
+
+    def rate(v):
+        out = np.zeros(ps.n)
+        density_rate(ps.x, v, ps.kind, sc.vol, *args, out)
+        return out
+
+    return ps, acc, rate
+
+
+def test_the_lattice_sum_is_the_summed_density_of_a_bulk_particle():
+    k = lisse.kernels.get_kernel("wendland_c2")
+    assert lattice_sum(k, 1.5, 1.0, 2) == pytest.approx(1.00514, abs=1e-5)
+    assert lattice_sum(k, 0.015, 0.01, 3) == pytest.approx(lattice_sum(k, 1.5, 1.0, 3), rel=1e-12)  # scale-free
+
+
+def test_the_starting_lattice_is_at_rest_density(dfsph):
+    sim = _prepared(dp=0.05)
+    sc, ps = sim.scheme, sim.system.particles
+    fluid = ps.kind == 0
+    full = fluid & (ps.x[:, 1] < 1.0 - sc.radius)  # supports below the free surface: complete (walls included)
+    assert np.abs(sc.rho_hat[full] - 1.0).max() < 1e-9
+    assert sc.rho_hat[fluid & ~full].min() < 0.8  # the top row lacks its support above
+
+
+def test_the_pressure_force_does_no_work_on_a_divergence_free_flow(dfsph):
+    """sum_i m v_i . a^p_i = -m sum_i kappa_i D_i(v) for any v and kappa (walls at rest): the
+    pressure force is the adjoint of the density's rate, walls included."""
+    sim = _prepared(dp=0.05)
+    ps, acc, rate = _operators(sim)
+    fluid = ps.kind == 0
+    rng = np.random.default_rng(1)
+    v = np.zeros((ps.n, 3))
+    v[fluid, :2] = rng.normal(size=(fluid.sum(), 2))
+    k = np.where(fluid, rng.normal(size=ps.n), 0.0)
+    m = ps.mass[fluid][0]
+    work = float(np.sum(ps.mass[fluid, None] * v[fluid] * acc(k)[fluid]))
+    assert work == pytest.approx(-m * float(k @ rate(v)), rel=1e-10)
+
+
+def test_the_solve_matrix_is_symmetric_and_positive(dfsph):
+    sim = _prepared(dp=0.05)
+    ps, acc, rate = _operators(sim)
+    fluid = ps.kind == 0
+
+    def A(k):
+        return np.where(fluid, -rate(acc(k)), 0.0)
+
+    rng = np.random.default_rng(2)
+    u, w = (np.where(fluid, rng.normal(size=ps.n), 0.0) for _ in range(2))
+    assert u @ A(w) == pytest.approx(w @ A(u), rel=1e-10)
+    for _ in range(5):
+        u = np.where(fluid, rng.normal(size=ps.n), 0.0)
+        assert u @ A(u) > 0
+    # the factor alpha is the inverse of A's diagonal (a particle's own stiffness on its own compression)
+    i = int(np.flatnonzero(fluid & (np.abs(ps.x[:, 0] - 0.5) < 0.03) & (np.abs(ps.x[:, 1] - 0.5) < 0.03))[0])
+    e = np.zeros(ps.n)
+    e[i] = 1.0
+    assert A(e)[i] == pytest.approx(1.0 / sim.scheme.alpha[i], rel=1e-10)
+
+
+def test_the_density_prediction_is_of_second_order(dfsph):
+    """rho^ + dt D(v) against the density summed after moving the fluid by dt v: the error falls
+    about 4x when dt halves."""
+    sim = _prepared(dp=0.05)
+    sc = sim.scheme
+    ps, acc, rate = _operators(sim)
+    fluid = ps.kind == 0
+    rng = np.random.default_rng(3)
+    ps.v[fluid, :2] = rng.normal(scale=0.2, size=(fluid.sum(), 2))
+    ids = ps.id.copy()  # rows of these arrays by id, whatever order the sorts leave
+    by_id = np.empty(ids.max() + 1, dtype=np.int64)
+    by_id[ids] = np.arange(ps.n)
+    rho0, d, x0, v0 = sc.rho_hat.copy(), rate(ps.v), ps.x.copy(), ps.v.copy()
+    errors = []
+    for dt in (2e-3, 1e-3):
+        rows = by_id[ps.id]  # each current row's row in the arrays above
+        ps.x[:] = x0[rows] + dt * v0[rows] * (ps.kind == 0)[:, None]
+        sc._prepare(sim.system)
+        rows = by_id[ps.id]
+        f = ps.kind == 0
+        errors.append(np.abs(sc.rho_hat[f] - (rho0 + dt * d)[rows[f]]).max())
+    assert errors[1] < 0.3 * errors[0]
+
+
+def test_one_solve_reaches_its_tolerance_on_a_still_column(dfsph):
+    """The density solve on water at rest that gravity has kicked for one step: the mean error
+    left within the tolerance and the compression predicted for the step nowhere above 10 x it. (One solve does not make the hydrostatic pressure: a
+    column falling as a whole does not compress, only its bottom rows would within the step.)"""
+    sim = _prepared(dp=0.05)
+    sc, sy = sim.scheme, sim.system
+    ps, acc, rate = _operators(sim)
+    sc.max_iterations = 2000
+    fluid = ps.kind == 0
+    dt = 0.01
+    ps.v[fluid, 1] -= 9.81 * dt
+    it, err, converged = sc._solve(sy, dt, False)
+    assert converged and err <= sc.density_error and it < 2000
+    predicted = sc.rho_hat + dt * rate(ps.v) - 1.0
+    assert predicted[sc.free].max() < 10 * sc.density_error
+
+
+def test_a_coarse_dam_break_follows_martin_and_moyce(dfsph, tmp_path):
+    """dp = 0.05 m (about 290 fluid particles), 1 s: the surge front within 12 % RMS of the
+    experiment (WCSPH's 11.7 % at dp = 0.0175 m is the bar), nothing escapes or crosses a wall,
+    mass exact, and many fewer steps than the acoustic step would take."""
+    case = lisse.builtin_case("dam-break", scheme="dfsph", dp=0.05, t_end=1.0, frames=2)
+    res = lisse.Simulation(case).run(tmp_path / "run")
+    run = lisse.load_run(tmp_path / "run")
+    s = res.summary
+    err = dam_break_front_error(run.probes["t"], run.probes["front"])
+    assert err["rms_rel"] < 0.12
+    assert s["n_escaped"] == 0 and s["n_wall_crossings"] == 0 and s["mass_error"] == 0.0
+    acoustic = case.t_end / (case.cfl * case.h / case.sound_speed)
+    assert s["steps"] < acoustic / 10
+    assert s["density_unconverged_steps"] <= 1 and s["density_iterations_max"] <= 100
+
+
+def test_resume_is_bit_identical(dfsph, tmp_path, interrupt_at):
+    """The solves' stiffnesses are particle fields of the checkpoint: a resumed run is the same run."""
+    from lisse.errors import Interrupted
+    from lisse.io.checkpoint import read_checkpoint
+
+    case = lisse.builtin_case("dam-break", scheme="dfsph", dp=0.05, t_end=0.3, frames=2, checkpoint_every=0.05)
+    lisse.Simulation(case).run(tmp_path / "unbroken")
+    with pytest.raises(Interrupted):
+        lisse.Simulation(case).run(tmp_path / "broken", callbacks=[interrupt_at(0.15)])
+    lisse.Simulation(case, threads=1).run(tmp_path / "broken", resume=True)
+    (fa, ma, _), (fb, mb, _) = (read_checkpoint(tmp_path / r / "checkpoint.h5") for r in ("broken", "unbroken"))
+    assert ma["t"] == mb["t"] and ma["step"] == mb["step"]
+    oa, ob = np.argsort(fa["id"]), np.argsort(fb["id"])
+    for k in ("x", "v", "rho", "kappa", "kappa_v"):
+        assert np.array_equal(fa[k][oa], fb[k][ob]), k
+
+
+def test_it_refuses_what_it_does_not_do(dfsph):
+    from lisse.case import CaseError
+
+    with pytest.raises(CaseError, match="integrator: got 'symplectic'"):
+        lisse.builtin_case("dam-break", scheme="dfsph", integrator="symplectic")
+    with pytest.raises(CaseError, match="boundary: got 'ghost'; allowed: dynamic with scheme = 'dfsph'"):
+        lisse.builtin_case("dam-break", scheme="dfsph", boundary="ghost")
