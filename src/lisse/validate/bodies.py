@@ -1,14 +1,15 @@
 """The validation cases of rigid bodies (bodies/): a floating box's draft against Archimedes, a
-sinking disc's acceleration against the added mass of a circle, and a neutrally buoyant body
-at rest. Each runs a built-in case (quick: coarser and shorter, for CI).
+sinking disc's and a sinking ball's accelerations against the added masses of a circle and a
+sphere, and a neutrally buoyant body at rest. Each runs a built-in case (quick: coarser and shorter, for CI).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from ..bodies import Body
+from ..case import FluidBlock, Wall
 from ..cases import builtin_case
-from ..geometry import Box
+from ..geometry import Box, Circle, Tank
 from ..viz.snapshot import figure_module
 from .cases import Context, Metric, Outcome, _n, _save
 
@@ -69,39 +70,61 @@ def floating_box(ctx: Context) -> Outcome:
 def sinking_cylinder(ctx: Context) -> Outcome:
     """The sinking disc's acceleration once released, against g (rho_b - rho_f) / (rho_b + rho_f)."""
     kw = dict(dp=0.02, t_end=0.1) if ctx.quick else {}
-    res, run, wall = ctx.simulate("sinking-cylinder", **kw)
+    return _sinking(ctx, "sinking-cylinder", "", kw, 1.0, "sinking cylinder", 5.0)
+
+
+def sinking_sphere(ctx: Context) -> Outcome:
+    """The 3D counterpart: a ball of density 2000 kg/m^3 and radius 0.1 m released under water
+    in a 0.6 m x 0.6 m tank, against g (rho_b - rho_f) / (rho_b + rho_f / 2) (the added mass of a
+    sphere is half its displaced mass). Judged at dp = 0.02 m (5 particles a radius); the quick
+    run (dp = 0.04 m, 2.5 a radius) is reported."""
+    dp = 0.04 if ctx.quick else 0.02
+    kw = dict(dim=3, dp=dp, t_end=0.05, gravity=(0.0, 0.0, -G),
+              fluids=(FluidBlock(Box((0.0, 0.0, 0.0), (0.6, 0.6, 0.9))),),
+              walls=(Wall(Tank((0.0, 0.0, 0.0), (0.6, 0.6, 1.0))),),
+              bodies=(Body(Circle((0.3, 0.3, 0.55), 0.1), density=2000.0),), frames=5)
+    return _sinking(ctx, "sinking-cylinder", "sphere", kw, 0.5, "sinking sphere", None if ctx.quick else 5.0)
+
+
+def _sinking(ctx: Context, name: str, tag: str, kw: dict, added: float, title: str, threshold) -> Outcome:
+    """A body released at rest under water: its acceleration over the first 0.02 s against
+    g (rho_b - rho_f) / (rho_b + added rho_f), `added` its added-mass coefficient."""
+    res, run, wall = ctx.simulate(name, tag=tag, **kw)
     case = res.system.case
     ps = res.system.particles
     body = res.system.bodies.motions[0]
     n = int(np.sum(ps.motion == res.system.bodies.first))
-    rho_b = body.mass / (n * case.dp**2)
+    rho_b = body.mass / (n * case.dp**case.dim)
     rho_f = case.rho0
-    expected = G * (rho_b - rho_f) / (rho_b + rho_f)
+    expected = G * (rho_b - rho_f) / (rho_b + added * rho_f)
     b = run.body(0)
-    t, vy = b["t"], b["vy"]
+    t, v = b["t"], b["vz" if case.dim == 3 else "vy"]
     early = t <= 0.02
-    a0 = -float(np.polyfit(t[early], vy[early], 1)[0])
+    a0 = -float(np.polyfit(t[early], v[early], 1)[0])
     later = (t >= 0.05) & (t <= 0.15)
-    a1 = -float(np.polyfit(t[later], vy[later], 1)[0]) if later.sum() > 2 else float("nan")
+    a1 = -float(np.polyfit(t[later], v[later], 1)[0]) if later.sum() > 2 else float("nan")
     plt = figure_module()
     fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(t, -vy, lw=1, label=f"lisse: sinking speed, dp = {res.summary['dp']:g} m")
-    ax.plot(t, expected * t, "k--", label=f"g (rho_b - rho_f) / (rho_b + rho_f) t, {expected:.3g} m/s^2")
+    ax.plot(t, -v, lw=1, label=f"lisse: sinking speed, dp = {res.summary['dp']:g} m")
+    ax.plot(t, expected * t, "k--", label=f"g (rho_b - rho_f) / (rho_b + {added:g} rho_f) t, {expected:.3g} m/s^2")
     ax.plot(t, G * (rho_b - rho_f) / rho_b * t, "k:", lw=1, label="without added mass, g (1 - rho_f / rho_b) t")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("speed [m/s]")
-    ax.set_ylim(0, 1.2 * max(float(-vy.min()), expected * t[-1]))
+    ax.set_ylim(0, 1.2 * max(float(-v.min()), expected * t[-1]))
     ax.legend(fontsize=8)
-    ax.set_title("sinking cylinder (density 2000 kg/m^3)")
-    return Outcome("sinking-cylinder", [
-        Metric("acceleration over the first 0.02 s vs the added-mass value", abs(a0 / expected - 1) * 100, 5.0, unit="%"),
-        Metric("acceleration over 0.05-0.15 s / the added-mass value (drag grows)", a1 / expected, None),
-        Metric("escaped particles", res.summary["n_escaped"], 0),
-    ], [_save(fig, ctx.figure("sinking-cylinder"))], _n(res), wall,
-        f"dp = {res.summary['dp']:g} m, t_end = {res.summary['t_end']:g} s",
-        f"{a0:.4g} m/s^2 against {expected:.4g} (the 0.02 s are 7 acoustic times D / c0, after which the pressure "
-        "has answered the release). Later the drag of the artificial viscosity (alpha h c0 / 8, a Reynolds number "
-        "of about 10) slows the disc.")
+    ax.set_title(f"{title} (density {rho_b:.4g} kg/m^3)")
+    metrics = [Metric("acceleration over the first 0.02 s vs the added-mass value", abs(a0 / expected - 1) * 100,
+                      threshold, unit="%")]
+    if np.isfinite(a1):
+        metrics.append(Metric("acceleration over 0.05-0.15 s / the added-mass value (drag grows)", a1 / expected, None))
+    metrics.append(Metric("escaped particles", res.summary["n_escaped"], 0))
+    slug = title.replace(" ", "-")
+    return Outcome(slug, metrics, [_save(fig, ctx.figure(slug))], _n(res), wall,
+                   f"dp = {res.summary['dp']:g} m, t_end = {res.summary['t_end']:g} s",
+                   f"{a0:.4g} m/s^2 against {expected:.4g} (the 0.02 s are several acoustic times D / c0, after which "
+                   "the pressure has answered the release). Later the drag of the artificial viscosity (alpha h c0 / 8, a "
+                   "Reynolds number of about 10) slows the body." + ("" if threshold is not None else
+                                                                      " Reported, not judged, at this resolution."))
 
 
 def neutral_body(ctx: Context) -> Outcome:
@@ -135,4 +158,5 @@ def neutral_body(ctx: Context) -> Outcome:
         "at dp = 0.01 m only; the quick run (dp = 0.02 m, 2 s) is reported.")
 
 
-CASES = {"floating-box": floating_box, "sinking-cylinder": sinking_cylinder, "neutral-body": neutral_body}
+CASES = {"floating-box": floating_box, "sinking-cylinder": sinking_cylinder, "sinking-sphere": sinking_sphere,
+         "neutral-body": neutral_body}
