@@ -9,7 +9,7 @@ discs = tuple(lisse.Body(Circle((round(0.075 + 0.05 * i, 3), round(0.2 + 0.05 * 
               for j in range(5) for i in range(10))  # 10 columns, 5 rows, 0.05 m apart, under water
 
 case = lisse.Case(
-    name="impurities", dim=2, dp=0.0075, t_end=2.5,
+    name="impurities", dim=2, dp=0.0075, t_end=6.0,
     description="50 discs of density 1500 kg/m^3 released under water: they sink, collide and settle",
     fluids=(lisse.FluidBlock(Box((0.0, 0.0), (0.6, 0.45))),),
     walls=(lisse.Wall(Tank((0.0, 0.0), (0.6, 0.6))),),
