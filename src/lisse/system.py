@@ -22,7 +22,7 @@ from .boundaries.periodic import PeriodicImages
 from .case import Case
 from .case.flows import FLOWS
 from .errors import CaseError
-from .geometry import Tank, lattice
+from .geometry import Tank, bulk_distances2
 from .kernels import get_kernel
 from .neighbours import CellList, Grid
 from .neighbours.verlet_list import MAX_BYTES_PER_PARTICLE as LIST_MAX_BYTES_PER_PARTICLE
@@ -272,10 +272,7 @@ class System:
     def _bulk_neighbours(self) -> int:
         """Fluid neighbours of a particle in the bulk of a regular lattice (self excluded)."""
         r = get_kernel(self.case.kernel).radius(self.case.h)
-        k = int(np.ceil(r / self.dp)) + 1
-        pts = lattice([-k * self.dp] * self.dim, [k * self.dp] * self.dim, self.dp)
-        centre = pts[np.argmin(np.sum(pts**2, axis=1))]
-        d2 = np.sum((pts - centre) ** 2, axis=1)
+        d2 = bulk_distances2(r, self.dp, self.dim)
         return int(np.sum(d2 < r * r * (1 - 1e-9)) - 1)  # lattice points exactly at r (W = 0) excluded
 
     # -- what the integrator calls ------------------------------------------------------------

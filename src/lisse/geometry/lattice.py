@@ -18,3 +18,14 @@ def lattice(lo, hi, dp: float) -> np.ndarray:
     axes = [lo[d] + (np.arange(count_along(hi[d] - lo[d], dp)) + 0.5) * dp for d in range(lo.size)]
     mesh = np.meshgrid(*axes, indexing="ij")
     return np.stack([m.ravel() for m in mesh], axis=1)
+
+
+def bulk_distances2(radius: float, dp: float, dim: int) -> np.ndarray:
+    """The squared distances [m^2] from a lattice point to every point of the lattice of spacing
+    dp within (and a little beyond) `radius` around it, itself included (0): the neighbourhood of
+    a particle in the bulk of a starting lattice."""
+    k = int(np.ceil(radius / dp)) + 1
+    pts = lattice([-k * dp] * dim, [k * dp] * dim, dp)
+    centre = pts[np.argmin(np.sum(pts**2, axis=1))]
+    return np.sum((pts - centre) ** 2, axis=1)
+

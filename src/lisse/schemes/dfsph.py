@@ -147,12 +147,13 @@ def _factor_rows(lo, hi, x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, 
                         w1 += f * r1
                         w2 += f * r2
         rho_hat[i] = s * fac_w
-        # i's own stiffness moves i by -dt k_i (g + 2 w) (eq. 1, walls mirrored) and its fluid
-        # neighbours by dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
-        den = (g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2 + s2
+        # i's own stiffness moves i by -dt k_i (g + w) (eq. 1) and its fluid neighbours by
+        # dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
+        cut = (g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2  # |sum_j V_j grad W_ij|^2: 0 in a full support
+        den = cut + s2
         alpha[i] = 1.0 / den if den * r2max > 1e-9 else 0.0
         n_nb[i] = nn
-        gap[i] = ((g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2) ** 0.5 / inv_h
+        gap[i] = cut**0.5 / inv_h
 
 
 @njit(cache=True, parallel=True)
@@ -344,19 +345,12 @@ def explicit_forces(x, v, kind, vol, rho_hat, cells, start, nx, ny, dtag, reach,
 
 
 @njit(cache=True, parallel=True)
-def _kick_fluid(v, acc, kind, dt):
-    for i in prange(v.shape[0]):
+def _add_fluid(y, z, kind, dt):
+    """y += dt z on the fluid's rows (velocities by accelerations, positions by velocities)."""
+    for i in prange(y.shape[0]):
         if kind[i] == 0:
             for d in range(3):
-                v[i, d] += dt * acc[i, d]
-
-
-@njit(cache=True, parallel=True)
-def _drift_fluid(x, v, kind, dt):
-    for i in prange(x.shape[0]):
-        if kind[i] == 0:
-            for d in range(3):
-                x[i, d] += dt * v[i, d]
+                y[i, d] += dt * z[i, d]
 
 
 @njit(cache=True)
@@ -418,13 +412,9 @@ def lattice_sum(kernel, h: float, dp: float, dim: int) -> float:
     at h = 1.5 dp in 2D). The volumes are divided by it, so the starting lattice is at rest
     density: taken as 1, still water is 0.5 % compressed everywhere, which walls do not let the
     density solver undo (it diverged)."""
-    from ..geometry import lattice
+    from ..geometry import bulk_distances2
 
-    r = kernel.radius(h)
-    k = int(np.ceil(r / dp)) + 1
-    pts = lattice([-k * dp] * dim, [k * dp] * dim, dp)
-    centre = pts[np.argmin(np.sum(pts**2, axis=1))]
-    return float(dp**dim * np.sum(kernel.w(np.sqrt(np.sum((pts - centre) ** 2, axis=1)), h, dim)))
+    return float(dp**dim * np.sum(kernel.w(np.sqrt(bulk_distances2(kernel.radius(h), dp, dim)), h, dim)))
 
 
 @dataclass
@@ -658,8 +648,7 @@ class DFSPH(Scheme):
             p += z
             rz = rz_new
             it += 1
-        fluid = ps.kind == 0
-        ps.v[fluid] += dt * a_total[fluid]
+        _add_fluid(ps.v, a_total, ps.kind, dt)
         return it, err, err <= tol
 
     # -- the step ---------------------------------------------------------------------------
@@ -675,9 +664,9 @@ class DFSPH(Scheme):
                                  self._ktag, self._fac_g, 1.0 / h, h, self.radius**2, self.alpha_av * self.c0,
                                  self.beta, self.nu, 1e-6 * h * h, *self.gravity, self.acc, self.partial2)
         dt = self._limit(_fluid_speed(ps.v, ps.kind), a2, mu, dt_max)
-        _kick_fluid(ps.v, self.acc, ps.kind, dt)
+        _add_fluid(ps.v, self.acc, ps.kind, dt)
         self.density_stats.add(*self._solve(system, dt, False))
-        _drift_fluid(ps.x, ps.v, ps.kind, dt)
+        _add_fluid(ps.x, ps.v, ps.kind, dt)
         system.constrain(t + dt)
         self._dt = dt
         return dt
@@ -722,10 +711,8 @@ class DFSPH(Scheme):
         if self._n != ps.n:
             out[:] = np.nan
             return
-        f = np.zeros((len(selection), 3))
         _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, self.vol, ps.mass, ps.kappa, ps.kappa_v,
-                     cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h, self.radius**2, f)
-        out[:] = f
+                     cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h, self.radius**2, out)
 
     def summary_numbers(self) -> dict:
         return {**self.density_stats.numbers("density"), **self.divergence_stats.numbers("divergence"),
