@@ -89,6 +89,8 @@ class FrameWriter(Callback):
             first = system.bodies.first
             data["body"] = lambda sl: np.where(ps.motion[order[sl]] >= first, ps.motion[order[sl]] - first,
                                                -1).astype(np.int32)
+        if "phase" in ps.fields:  # each particle's phase number (multiphase cases; walls: the wall phase)
+            data["phase"] = lambda sl: ps.phase[order[sl]].astype(np.int8)
         for f in system.scalars:  # temperature "T", specific internal energy "e"
             data[SCALAR_NAMES.get(f, f)] = lambda sl, f=f: ps.fields[f][order[sl]].astype(real)
         wanted = [k for k in data if not self.fields or k in self.fields]

@@ -133,8 +133,11 @@ class System:
         xs, vs, rhos, kinds, masses, temps, conducts, states = [], [], [], [], [], [], [], []
         blocks = []
         rng = np.random.default_rng(20261214)  # jitter: fixed seed, so a case repeats exactly
+        phases = getattr(scheme, "phases", None)  # a multiphase scheme's PhaseTable (physics/phases.py)
+        phase_of = []  # each block's phase number
         for b in case.fluids:
-            rho_b = b.density if b.density is not None else case.rho0
+            k_phase = phases.index(b.phase) if b.phase is not None else -1
+            rho_b = phases.rho0[k_phase] if b.phase is not None else (b.density if b.density is not None else case.rho0)
             spacing = scheme.spacing(dp, rho_b)
             pts = b.shape.fill(spacing)
             for body in case.bodies:  # a body displaces the fluid it is placed in
@@ -147,7 +150,13 @@ class System:
             if b.velocity:
                 vel[:] = b.velocity
             top = b.shape.hi[-1]
-            if b.flow is not None:
+            if b.phase is not None:  # a phase's block: the column's hydrostatic pressure, and a flow's
+                p0 = self._column_pressure(pts) if b.hydrostatic else np.zeros(len(pts))
+                if b.flow is not None:
+                    vel, p_flow = FLOWS[b.flow](pts, b.shape.lo, b.shape.hi, b.flow_speed, rho_b)
+                    p0 = p0 + p_flow
+                rho = phases.density(p0, k_phase)
+            elif b.flow is not None:
                 vel, p_flow = FLOWS[b.flow](pts, b.shape.lo, b.shape.hi, b.flow_speed, rho_b)
                 rho = scheme.initial_density(p_flow, rho_b)
             elif b.hydrostatic:
@@ -161,6 +170,7 @@ class System:
             states.append(np.full(len(pts), b.pressure if b.pressure is not None else 0.0))
             if b.hydrostatic:
                 blocks.append(b.shape)
+            phase_of.append(np.full(len(pts), k_phase, dtype=np.int8))
         self.wall_speed = 0.0
         fluid_x = np.concatenate(xs)
         mirrors = [np.zeros((len(fluid_x), 3))]
@@ -194,7 +204,7 @@ class System:
             if motion is not None:
                 self._motion_of[k] = motion
                 self.motions.append(motion)
-            rho = np.full(len(pts), case.rho0)
+            rho = np.full(len(pts), case.wall_rho0)
             # Walls beside or below a still block start with the block's hydrostatic pressure.
             reach = self.scheme.radius
             for shape in blocks:
@@ -202,20 +212,27 @@ class System:
                 near = pts[:, -1] < top
                 for d in range(dim - 1):
                     near &= (pts[:, d] > shape.lo[d] - reach) & (pts[:, d] < shape.hi[d] + reach)
-                rho[near] = scheme.initial_density(case.rho0 * g * (top - pts[near, -1]), case.rho0)
+                if phases is not None:  # the pressure of the column of phases above the wall's nearest fluid
+                    rho[near] = np.maximum(rho[near], phases.density(self._column_pressure(
+                        self._nearest_inside(pts[near], shape)), phases.wall))
+                else:
+                    rho[near] = scheme.initial_density(case.rho0 * g * (top - pts[near, -1]), case.rho0)
             vel = np.zeros((len(pts), dim))
             if wall.velocity:
                 vel[:] = wall.velocity
                 self.wall_speed = max(self.wall_speed, float(np.linalg.norm(wall.velocity)))
             xs.append(pts); vs.append(vel); rhos.append(rho)
             kinds.append(np.full(len(pts), WALL))
-            masses.append(np.full(len(pts), case.rho0 * dp**dim))
+            masses.append(np.full(len(pts), case.wall_rho0 * dp**dim))
+            phase_of.append(np.full(len(pts), phases.wall if phases is not None else -1, dtype=np.int8))
             temps.append(np.full(len(pts), wall.temperature if wall.temperature is not None else 0.0))
             conducts.append(np.full(len(pts), wall.temperature is not None))
             states.append(np.zeros(len(pts)))
         x = np.concatenate(xs)
         ps = ParticleSet(dim, x, np.concatenate(vs), np.concatenate(rhos), np.concatenate(masses),
                          np.concatenate(kinds))
+        if phases is not None:  # each particle's phase (walls: the wall phase, physics/phases.py)
+            ps.add_field("phase", np.concatenate(phase_of))
         if scheme.needs_mirror:
             ps.add_field("mirror", np.concatenate(mirrors))  # wall particles' mirror images (no-slip walls)
         if self.conduction is not None:
@@ -237,6 +254,40 @@ class System:
                 ps.add_field("body_mirror", ps.mirror.copy())
         scheme.init_fields(ps, np.concatenate(states))
         return ps
+
+    def _column_pressure(self, pts) -> np.ndarray:
+        """The hydrostatic gauge pressure [Pa] at each point of a multiphase case: g times the
+        weight of the fluid above it, sum over the blocks of rho0 of the block's phase times the
+        length of the vertical line above the point inside the block's shape (sampled every dp / 8),
+        so layers and inclusions (a bubble in a pool) start in balance."""
+        case, dim = self.case, self.dim
+        phases = self.scheme.phases
+        top = max(float(b.shape.hi[-1]) for b in case.fluids)
+        dz = self.dp / 8
+        p = np.zeros(len(pts))
+        for lo in range(0, len(pts), 4096):
+            sub = pts[lo: lo + 4096]
+            n_s = int(np.ceil((top - sub[:, -1].min()) / dz)) + 1
+            zs = np.arange(n_s) * dz + 0.5 * dz
+            line = np.repeat(sub[:, None, :], n_s, axis=1)
+            line[:, :, -1] = sub[:, None, -1] + zs[None, :]
+            flat = line.reshape(-1, dim)
+            above = flat[:, -1] <= top
+            w = np.zeros(len(flat))
+            taken = np.zeros(len(flat), bool)
+            for b in case.fluids:  # a point in several blocks counts once (the first block's phase)
+                inside = above & ~taken & b.shape.contains(flat)
+                w[inside] = phases.rho0[phases.index(b.phase)]
+                taken |= inside
+            p[lo: lo + 4096] = case.g_norm * dz * w.reshape(len(sub), n_s).sum(axis=1)
+        return p
+
+    def _nearest_inside(self, pts, shape) -> np.ndarray:
+        """Points of a wall beside a block moved into the block's bounding box (the fluid next to it)."""
+        lo = np.asarray(shape.lo, float)
+        hi = np.asarray(shape.hi, float)
+        eps = 0.5 * self.dp
+        return np.clip(pts, lo + eps, np.maximum(hi - eps, lo + eps))
 
     def _bodies(self, gravity) -> Bodies:
         """The rigid bodies (bodies/coupling.py), with their contacts (bodies/contact.py)."""

@@ -28,8 +28,9 @@ class DynamicBoundary(WallTreatment):
     carries_bodies = True
 
     def wall_density_floor(self) -> float:
-        """The least density [kg/m^3] of a wall particle after each update: rho0."""
-        return self.case.rho0
+        """The least density [kg/m^3] of a wall particle after each update: rho0 (with phases,
+        the wall phase's: Case.wall_rho0)."""
+        return self.case.wall_rho0
 
     def describe(self, system) -> str:
         return f"dynamic, {system.layers} layers"

@@ -22,7 +22,7 @@ DENSITY_MODELS = ("continuity", "summation")
 VISCOSITY_MODELS = ("artificial", "laminar")
 SLIPS = ("free-slip", "no-slip")
 AXES = ("x", "y", "z")
-FRAME_FIELDS = ("velocity", "density", "pressure", "kind", "id", "temperature", "energy", "body")
+FRAME_FIELDS = ("velocity", "density", "pressure", "kind", "id", "temperature", "energy", "body", "phase")
 PRECISIONS = ("single", "double")
 
 
@@ -33,7 +33,8 @@ class FluidBlock:
     Optional initial state: `density` [kg/m^3] (default rho0, or hydrostatic), `pressure` [Pa]
     (the gas scheme: with density it gives the internal energy), `temperature` [K or any unit of
     the conducted quantity], `flow` (a named initial flow field, see flows.py, e.g.
-    "taylor_green": velocity and pressure of the Taylor-Green vortex).
+    "taylor_green": velocity and pressure of the Taylor-Green vortex), `phase` (the name of the
+    case's phase it is made of, physics/phases.py: a multiphase case names one for every block).
     """
 
     shape: Box
@@ -44,6 +45,7 @@ class FluidBlock:
     temperature: float | None = None
     flow: str | None = None
     flow_speed: float = 1.0  # the flow field's velocity scale U [m/s]
+    phase: str | None = None  # the fluid it is made of: a [[phase]] name (multiphase cases)
 
 
 @dataclass(frozen=True)
@@ -97,6 +99,8 @@ class Case:
                        "optional velocity and temperature")
     bodies: tuple = opt((), "", "rigid bodies ([[body]] tables) that the flow moves: a solid shape, density or "
                         "mass, initial velocity and omega, fixed degrees of freedom (bodies/body.py)")
+    phases: tuple = opt((), "", "fluid phases ([[phase]] tables: name, rho0, c0, nu, gamma; physics/phases.py) "
+                        "that the fluid blocks name; needs scheme = \"multiphase\"")
     description: str = opt("", "", "one line saying what the case shows")
     rho0: float = opt(1000.0, "kg/m^3", "reference density of the fluid")
     gravity: tuple = opt((0.0, -9.81), "m/s^2", "gravity vector (dim components)")
@@ -114,8 +118,9 @@ class Case:
     repulsion_k: float | None = opt(None, "m^2/s^2", "strength K of repulsive walls (Monaghan & Kajtar 2009); "
                                     "default |g| H, H the deepest block's height (0.01 c0^2 without gravity)")
     scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait), tvf (the transport-"
-                      "velocity formulation of Adami et al. 2013, for closed or periodic flows) or gas (ideal gas, "
-                      "summation density, energy equation); " + ", ".join(SCHEMES))
+                      "velocity formulation of Adami et al. 2013, for closed or periodic flows), gas (ideal gas, "
+                      "summation density, energy equation) or multiphase (several immiscible weakly-compressible "
+                      "fluids, [[phase]] tables; Colagrossi & Landrini 2003); " + ", ".join(SCHEMES))
     viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
                          "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
     nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
@@ -160,6 +165,7 @@ class Case:
         object.__setattr__(self, "walls", tuple(w if isinstance(w, Wall) else Wall(w) for w in self.walls))
         object.__setattr__(self, "periodic", tuple(self.periodic))
         object.__setattr__(self, "bodies", tuple(self.bodies))
+        object.__setattr__(self, "phases", tuple(self.phases))
         if isinstance(self.frame_fields, list):
             object.__setattr__(self, "frame_fields", tuple(self.frame_fields))
         self.validate()
@@ -194,8 +200,8 @@ class Case:
             bad("scheme", self.scheme, ", ".join(SCHEMES))
         if not isinstance(self.viscosity, str) or self.viscosity not in VISCOSITY_MODELS:
             bad("viscosity", self.viscosity, ", ".join(VISCOSITY_MODELS))
-        if self.viscosity == "laminar" and self.nu <= 0:
-            bad("nu", self.nu, "a kinematic viscosity > 0 with viscosity = \"laminar\"")
+        if self.viscosity == "laminar" and self.nu <= 0 and not any((getattr(p, "nu", None) or 0) > 0 for p in self.phases):
+            bad("nu", self.nu, "a kinematic viscosity > 0 with viscosity = \"laminar\" (or a phase's nu > 0)")
         if self.jitter >= 0.5:
             bad("jitter", self.jitter, "a fraction of dp in [0, 0.5)")
         if not (isinstance(self.gamma, (int, float)) and math.isfinite(self.gamma) and self.gamma > 1):
@@ -266,6 +272,7 @@ class Case:
             bad("precision", self.precision, f"double with scheme = {self.scheme!r} (single precision is for "
                 f"{', '.join(n for n, s in SCHEMES.items() if 'precision' in s.options)})")
         self._validate_bodies(bad)
+        self._validate_phases(bad)
         for k, w in enumerate(self.solids):
             treatment = w.boundary or self.boundary
             if treatment not in scheme.wall_treatments:
@@ -311,6 +318,38 @@ class Case:
                 if t in BOUNDARIES and BOUNDARIES[t].makes_images:
                     bad(f"walls[{k}].boundary", t, "walls of particles (not images) with [[body]] tables")
 
+    def _validate_phases(self, bad) -> None:
+        from ..physics.phases import Phase
+
+        scheme = SCHEMES[self.scheme]
+        multi = getattr(scheme, "multiphase", False)
+        for k, p in enumerate(self.phases):
+            if not isinstance(p, Phase):
+                bad(f"phases[{k}]", p, "a Phase (lisse.physics.phases.Phase; a [[phase]] table)")
+            p.validate(f"phases[{k}]")
+        names = [p.name for p in self.phases]
+        if len(set(names)) != len(names):
+            bad("phases", names, "distinct phase names")
+        if self.phases and not multi:
+            bad("scheme", self.scheme, " or ".join(n for n, s in SCHEMES.items() if getattr(s, "multiphase", False))
+                + " with [[phase]] tables (the schemes that hold several fluids)")
+        if multi and not self.phases:
+            bad("phases", [], f"at least one [[phase]] table with scheme = {self.scheme!r}")
+        for k, b in enumerate(self.fluids):
+            if b.phase is None and self.phases:
+                bad(f"fluids[{k}].phase", None, "the name of a phase: " + ", ".join(names))
+            if b.phase is not None and b.phase not in names:
+                bad(f"fluids[{k}].phase", b.phase, ", ".join(names) if names else "no phase: the case has no "
+                    "[[phase]] tables")
+            if b.phase is not None and b.density is not None:
+                bad(f"fluids[{k}].density", b.density, "unset with a phase (the phase's rho0 gives it)")
+
+    @property
+    def wall_rho0(self) -> float:
+        """The reference density of the wall particles [kg/m^3]: rho0, or with phases the
+        densest phase's (schemes/multiphase.py says why)."""
+        return max(p.rho0 for p in self.phases) if self.phases else self.rho0
+
     @property
     def solids(self) -> tuple:
         """The walls, then the bodies as walls (Wall objects): every solid body of wall particles."""
@@ -334,7 +373,8 @@ class Case:
     def largest_diffusivity(self) -> float:
         """The larger of the laminar viscosity and the thermal diffusivity [m^2/s]: it bounds the
         time step by 0.125 h^2 / nu (0 when neither is on)."""
-        return max(self.nu if self.viscosity == "laminar" else 0.0, self.diffusivity)
+        nu = max([self.nu] + [p.nu if p.nu is not None else self.nu for p in self.phases])
+        return max(nu if self.viscosity == "laminar" else 0.0, self.diffusivity)
 
     @property
     def repulsion_strength(self) -> float:

@@ -34,7 +34,7 @@ def reference_markdown() -> str:
            "(`lisse.Case(...)`) take the same names. Made from the schema by "
            "`python -m lisse.case.reference`; a test checks that this page matches it.", "",
            "## Case fields", "", "| field | default | unit | meaning |", "|---|---|---|---|"]
-    toml_names = {"fluids": "fluid", "walls": "wall", "bodies": "body", "probes": "probe"}
+    toml_names = {"fluids": "fluid", "walls": "wall", "bodies": "body", "probes": "probe", "phases": "phase"}
     for f in dataclasses.fields(Case):
         name = toml_names.get(f.name, f.name)
         unit = f.metadata.get("unit", "") or ""
@@ -55,7 +55,8 @@ def reference_markdown() -> str:
     out += ["", "## Shapes", "",
             "A `[[fluid]]` table holds one shape key (and optionally `minus = [ {shape}, ... ]` to cut "
             "shapes out, `velocity = [...]` [m/s], `hydrostatic = true|false`, `density` [kg/m^3], "
-            "`pressure` [Pa], `temperature`, `flow = \"taylor_green\"` with `flow_speed` [m/s]); a `[[wall]]` "
+            "`pressure` [Pa], `temperature`, `flow` (\"taylor_green\", \"interface_mode_above\", "
+            "\"interface_mode_below\"; case/flows.py) with `flow_speed` [m/s], `phase` (a `[[phase]]` name)); a `[[wall]]` "
             "table holds `tank = {lo, hi}` or one shape key (a solid obstacle), and optionally "
             "`velocity = [...]` [m/s] (a plate sliding along itself), `temperature` (held fixed; "
             "unset: insulated), `boundary` (its treatment: dynamic, ghost, repulsive for a tank or a box, "
@@ -95,6 +96,17 @@ def reference_markdown() -> str:
             "| `boundary` | the case's | the wall treatment of its particles |",
             "| `restitution` | `0.5` | of its contacts with walls and other bodies: rebound over approach speed "
             "(bodies/contact.py, a spring-dashpot between particles of different solids closer than dp) |",
+            "", "## Phases", "",
+            "A multiphase case (`scheme = \"multiphase\"`, schemes/multiphase.py) has one `[[phase]]` table per "
+            "fluid (physics/phases.py) and names one in every `[[fluid]]` table (`phase = \"...\"`); frames "
+            "carry a `phase` field (the phase's number in table order; walls: the densest phase's, whose "
+            "equation of state they use).", "",
+            "| field | default | meaning |", "|---|---|---|",
+            "| `name` | - | the name fluid blocks give |",
+            "| `rho0` | - | reference density [kg/m^3] |",
+            "| `c0` | the case's | speed of sound [m/s] |",
+            "| `nu` | the case's | kinematic viscosity [m^2/s] of the laminar model (mu = rho0 nu) |",
+            "| `gamma` | `7` | exponent of its Tait law (1.4 for air) |",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():
         out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]

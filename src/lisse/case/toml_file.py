@@ -28,6 +28,10 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     box = { lo = [1.0, 1.8], hi = [1.2, 2.0] }    # density or mass; optional velocity, omega,
     density = 500.0                               # fixed = ["x", "rotation"], boundary
 
+    [[phase]]              # a fluid of a multiphase case (scheme = "multiphase"): name, rho0,
+    name = "oil"           # optional c0, nu, gamma (physics/phases.py); each [[fluid]] then
+    rho0 = 900.0           # names its phase: phase = "oil"
+
     [[probe]]              # kind = "wall_pressure" | "surge_front" | "column_height"
     kind = "surge_front"
     name = "front"
@@ -69,7 +73,8 @@ def _scalar_types() -> dict:
 
 
 _SCALAR_TYPES = _scalar_types()
-_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "body", "probe", "periodic", "domain", "frame_fields"}
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "body", "phase", "probe", "periodic", "domain",
+                             "frame_fields"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 
 
@@ -308,7 +313,7 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     fluids = []
     for k, t in enumerate(_list_of_tables(data, "fluid")):
         where = f"fluid[{k}]"
-        _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic", "flow"} | set(_FLUID_STATE))
+        _table(where, t, set(SHAPE_KEYS) | {"minus", "velocity", "hydrostatic", "flow", "phase"} | set(_FLUID_STATE))
         shape = _shape(where, t, dim, base)
         if "minus" in t:
             m = t["minus"]
@@ -321,6 +326,8 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
         state = {k: _typed(f"{where}.{k}", t[k], float) for k in _FLUID_STATE if k in t}
         if "flow" in t:
             state["flow"] = _typed(f"{where}.flow", t["flow"], str)
+        if "phase" in t:
+            state["phase"] = _typed(f"{where}.phase", t["phase"], str)
         moving = any(vel) or "flow" in state
         hyd = t.get("hydrostatic", not moving and "density" not in state and "pressure" not in state)
         if not isinstance(hyd, bool):
@@ -355,6 +362,7 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
                 raise CaseError(f"{where}.tank: {e}") from None
         else:
             walls.append(Wall(_shape(where, t, dim, base), **extra))
+    kw["phases"] = tuple(_phase(f"phase[{k}]", t) for k, t in enumerate(_list_of_tables(data, "phase")))
     kw["bodies"] = tuple(_body(f"body[{k}]", t, dim, base) for k, t in enumerate(_list_of_tables(data, "body")))
     if "domain" in data:
         kw["domain"] = _box("domain", data["domain"], dim, Box)
@@ -368,6 +376,17 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
     if len(set(names)) != len(names):
         raise CaseError(f"probe: names must differ, got {names!r}")
     return Case(fluids=tuple(fluids), walls=tuple(walls), probes=probes, **kw)
+
+
+def _phase(where: str, t: dict):
+    from ..physics.phases import Phase
+
+    _table(where, t, {"name", "rho0", "c0", "nu", "gamma"})
+    for k in ("name", "rho0"):
+        if k not in t:
+            raise CaseError(f"{where}.{k}: missing; a phase needs name and rho0")
+    args = {k: _typed(f"{where}.{k}", t[k], float) for k in ("rho0", "c0", "nu", "gamma") if k in t}
+    return Phase(_typed(f"{where}.name", t["name"], str), **args)
 
 
 def _body(where: str, t: dict, dim: int, base: Path):
@@ -435,8 +454,17 @@ def case_to_toml(case: Case) -> str:
             continue
         note = "" if v != defaults.get(name) else "  # default"
         lines.append(f"{name} = {_fmt(v)}{note}")
+    for ph in case.phases:
+        lines += ["", "[[phase]]", f"name = {_fmt(ph.name)}", f"rho0 = {_fmt(float(ph.rho0))}"]
+        for k in ("c0", "nu"):
+            if getattr(ph, k) is not None:
+                lines.append(f"{k} = {_fmt(float(getattr(ph, k)))}")
+        if ph.gamma != 7.0:
+            lines.append(f"gamma = {_fmt(float(ph.gamma))}")
     for b in case.fluids:
         lines += ["", "[[fluid]]", _shape_toml(b.shape)]
+        if b.phase is not None:
+            lines.append(f"phase = {_fmt(b.phase)}")
         if b.velocity:
             lines.append(f"velocity = {_fmt(b.velocity)}")
         for k in _FLUID_STATE + ("flow",):

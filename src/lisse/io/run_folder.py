@@ -55,12 +55,13 @@ class Run:
 
     def frame(self, k: int) -> dict:
         """Frame k (k = -1 the last): x (N x dim), v, rho, p, kind, id as numpy arrays, and T
-        (temperature) and e (specific internal energy) where the run has them."""
+        (temperature), e (specific internal energy), body (rigid body number) and phase (phase
+        number) where the run has them."""
         points, data = self._format.read_frame(self._files[k])
         dim = int(self.summary.get("dim", 3))
         out = {"x": points[:, :dim], "v": data["velocity"][:, :dim], "rho": data["density"],
                "p": data["pressure"], "kind": data["kind"], "id": data["id"], "t": float(self.times[k])}
-        for key, name in (("T", "temperature"), ("e", "energy"), ("body", "body")):
+        for key, name in (("T", "temperature"), ("e", "energy"), ("body", "body"), ("phase", "phase")):
             if name in data:
                 out[key] = data[name]
         return out

@@ -15,11 +15,12 @@ from ..case import CaseError
 from ..io.atomic import write_text
 from .bodies import CASES as BODY_CASES
 from .cases import CASES as FLOW_CASES
+from .multiphase import CASES as MULTIPHASE_CASES
 from .cases import Context, Metric, Outcome
 from .report import write_report
 
-# the flows, the rigid bodies, and the convergence study last
-CASES = {**{k: v for k, v in FLOW_CASES.items() if k != "convergence"}, **BODY_CASES,
+# the flows, the rigid bodies, several fluids, and the convergence study last
+CASES = {**{k: v for k, v in FLOW_CASES.items() if k != "convergence"}, **BODY_CASES, **MULTIPHASE_CASES,
          "convergence": FLOW_CASES["convergence"]}
 
 

@@ -1,0 +1,386 @@
+"""Multiphase weakly-compressible SPH: several immiscible fluids, density ratios up to 1000.
+
+The formulation of Colagrossi & Landrini (2003, "Numerical simulation of interfacial flows by
+smoothed particle hydrodynamics", J. Comput. Phys. 191, eqs. 2.3-2.5), also the basis of
+Grenier et al. (2009): for particle i of phase k(i) over neighbours j, V_j = m_j / rho_j,
+
+  continuity   d rho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij  (+ delta-SPH within a phase),
+  momentum     d v_i/dt   = -sum_j m_j ((p_i + p_j) / (rho_i rho_j) + Pi_ij) grad_i W_ij + g
+                            + sum_j m_j 2 mu_ij / (rho_i rho_j) F_ij v_ij              (laminar),
+  pressure     p_i = B_k ((rho_i / rho0_k)^gamma_k - 1) + p_b,   B_k = rho0_k c0_k^2 / gamma_k.
+
+Why this form, and not the single-phase one of schemes/wcsph.py: across an interface the
+density jumps (1000 to 1 for water and air) but the pressure does not. The continuity equation
+in its rho_i sum V_j form changes each density in proportion to itself, so a particle keeps its
+own phase's density whatever its neighbours' masses (sum_j m_j v_ij . grad W would feed a light
+particle the heavy neighbours' mass rate); the momentum term (p_i + p_j) / (rho_i rho_j) is
+bounded by the pressures over the product of the densities, where p_i / rho_i^2 + p_j / rho_j^2
+would push a heavy particle by the light one's p / rho_light^2. Both are symmetric in (i, j)
+times an antisymmetric gradient: momentum is conserved pair by pair. The price: a constant
+background pressure p_b gives a force wherever the support is not full, so p_b must be 0 with a
+free surface (Colagrossi & Landrini use p_b > 0 only for closed domains, as here).
+
+Other terms: the artificial viscosity Pi_ij of physics/viscosity.py with the pair's mean speed
+of sound; the delta-SPH diffusion (physics/diffusion.py) only between particles of the same
+phase (no diffusion across an interface: it would smear the density jump), with each phase's
+rho0_k / c0_k^2 in its hydrostatic correction; the laminar viscosity of Morris et al. (1997) with
+the dynamic viscosities mu_k = rho0_k nu_k and their harmonic mean across an interface,
+mu_ij = 2 mu_i mu_j / (mu_i + mu_j) (Hu & Adams 2006, eq. 10: the viscous stress is continuous).
+
+Walls: dynamic boundary particles (boundaries/dynamic.py) with the equation of state and rho0
+of the densest phase (PhaseTable.wall), the stiffest: a wall of the light phase's law lets a
+heavy fluid through it (its pressure rises by rho0_light c0^2 per unit of relative compression,
+1000 times too little against water). Their density follows the same rho_i sum_j V_j form, so a
+wall feels a light fluid as much as a heavy one.
+
+Units: SI (rho [kg/m^3], p [Pa], mu [Pa s], accelerations [m/s^2]).
+"""
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+from ..boundaries.no_slip import apply_slip, no_slip_velocity
+from ..errors import CaseError
+from ..kernels import get_kernel
+from ..kernels.dispatch import shape_dfq
+from ..neighbours.cell_list import CellList, offsets, row_range
+from ..physics.diffusion import DeltaSPH
+from ..physics.eos import Tait
+from ..physics.phases import PhaseTable
+from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
+from ..row_ranges import ROWS, serial_rows
+from .base import register_scheme
+from .wcsph import WCSPH, _vec3
+
+_FASTMATH = {"contract", "arcp", "nsz", "afn", "reassoc"}  # no 'nnan'/'ninf': NaN checks must survive
+
+MultiphaseConstants = namedtuple("MultiphaseConstants", [
+    "fac_g",  # sigma_d / h^(d+2) [1/m^(d+2)]
+    "inv_h",  # 1 / h [1/m]
+    "h",  # smoothing length [m]
+    "r2max",  # the support radius squared [m^2]
+    "eta2",  # 0.01 h^2 of the artificial viscosity [m^2]
+    "eta2_lap",  # 1e-6 h^2 of the laminar Laplacian [m^2]
+    "alpha_h",  # alpha h of the artificial viscosity (times the pair's speed of sound) [m]
+    "beta",  # its quadratic coefficient [-]
+    "delta_h",  # delta h of the delta-SPH diffusion, 0: off [m]
+    "gx", "gy", "gz",  # gravity [m/s^2]
+    "laminar",  # 1: the laminar term is on
+])
+MultiphaseConstants.__doc__ = "The constants of the multiphase pair terms (_pair), passed into the compiled loops by name."
+
+
+@njit(cache=True, parallel=True)
+def phase_pressure(rho, phase, rho0, b, gamma, pb, p):
+    """p_i = B_k ((rho_i / rho0_k)^gamma_k - 1) + p_b with k the particle's phase [Pa]."""
+    for i in prange(rho.shape[0]):
+        k = phase[i]
+        r = rho[i] / rho0[k]
+        if gamma[k] == 7.0:
+            r3 = r * r * r
+            p[i] = b[k] * (r3 * r3 * r - 1.0) + pb
+        else:
+            p[i] = b[k] * (r**gamma[k] - 1.0) + pb
+
+
+@njit(cache=True, inline="always", fastmath=_FASTMATH)
+def _pair(i, j, x, v, rho, mass, p, phase, kind, vw, dim, kcode, prm, c0, hyd, mu):
+    """The rates particle i gets from j: (acceleration x, y, z, continuity, diffusion, |mu_ij| / h);
+    a wall particle i gets its continuity term only. c0, hyd, mu: per phase, the speed of sound
+    [m/s], rho0 / c0^2 [kg s^2/m^5] and the dynamic viscosity [Pa s]."""
+    r0 = x[i, 0] - x[j, 0]
+    r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+    r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+    rr = r0 * r0 + r1 * r1 + r2 * r2
+    if rr >= prm.r2max or rr < 1e-24 * prm.r2max:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    fab = prm.fac_g * shape_dfq(kcode, rr**0.5 * prm.inv_h)  # (dW/dr) / r, <= 0
+    u0 = v[i, 0] - v[j, 0]
+    u1 = v[i, 1] - v[j, 1] if dim >= 2 else 0.0
+    u2 = v[i, 2] - v[j, 2] if dim >= 3 else 0.0
+    vr = u0 * r0 + u1 * r1 + u2 * r2
+    rho_i = rho[i]
+    rho_j = rho[j]
+    vol_j = mass[j] / rho_j
+    cont = rho_i * vol_j * vr * fab
+    if kind[i] != 0:
+        return 0.0, 0.0, 0.0, cont, 0.0, 0.0
+    ki = phase[i]
+    kj = phase[j]
+    mu_ij = min(vr, 0.0) / (rr + prm.eta2)  # mu_ij / h, <= 0
+    c_ij = 0.5 * (c0[ki] + c0[kj])
+    visc = -prm.alpha_h * c_ij * mu_ij + prm.beta * prm.h * prm.h * mu_ij * mu_ij
+    mj = mass[j]
+    s = -mj * ((p[i] + p[j]) / (rho_i * rho_j) + visc * 2.0 / (rho_i + rho_j)) * fab
+    a0 = s * r0
+    a1 = s * r1
+    a2 = s * r2
+    dd = 0.0
+    if prm.delta_h > 0.0 and kind[j] == 0 and kj == ki:
+        gr = prm.gx * r0 + prm.gy * r1 + prm.gz * r2
+        dd = -prm.delta_h * c0[ki] * 2.0 * (rho_j - rho_i + hyd[ki] * gr) * fab * vol_j
+    if prm.laminar:
+        m_i = mu[ki]
+        m_j = mu[kj] if kind[j] == 0 else m_i  # a wall takes the fluid's viscosity
+        if m_i + m_j > 0.0:
+            lv = mj * 4.0 * m_i * m_j / (m_i + m_j) / (rho_i * rho_j) * fab * rr / (rr + prm.eta2_lap)
+            a0 += lv * (v[i, 0] - vw[j, 0])
+            a1 += lv * (v[i, 1] - vw[j, 1]) if dim >= 2 else 0.0
+            a2 += lv * (v[i, 2] - vw[j, 2]) if dim >= 3 else 0.0
+    return a0, a1, a2, cont, dd, -mu_ij
+
+
+_BLOCK = serial_rows(_FASTMATH)
+
+
+@njit(**_BLOCK)
+def _rows(lo, hi, x, v, rho, mass, p, phase, kind, vw, cells, start, nx, ny, dtag, reach, ktag, prm, c0, hyd, mu,
+          acc, drho, mu_max):
+    """multiphase_rates for particles lo .. hi - 1; returns their (max mu_max, max |a|^2)."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    mu_b = 0.0
+    a2_b = 0.0
+    for i in range(lo, hi):
+        fluid_i = kind[i] == 0
+        s0 = s1 = s2 = sc = sd = sm = 0.0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    if not fluid_i and kind[j] != 0:
+                        continue  # wall-wall pairs do nothing
+                    t = _pair(i, j, x, v, rho, mass, p, phase, kind, vw, dim, kcode, prm, c0, hyd, mu)
+                    s0 += t[0]
+                    s1 += t[1]
+                    s2 += t[2]
+                    sc += t[3]
+                    sd += t[4]
+                    sm = max(sm, t[5])
+        if fluid_i:
+            acc[i, 0] = s0 + prm.gx
+            acc[i, 1] = s1 + prm.gy
+            acc[i, 2] = s2 + prm.gz
+            drho[i] = sc + sd
+        else:
+            acc[i, 0] = 0.0
+            acc[i, 1] = 0.0
+            acc[i, 2] = 0.0
+            drho[i] = sc
+        mu_max[i] = prm.h * sm
+        mu_b = max(mu_b, mu_max[i])
+        a2_b = max(a2_b, acc[i, 0] * acc[i, 0] + acc[i, 1] * acc[i, 1] + acc[i, 2] * acc[i, 2])
+    return mu_b, a2_b
+
+
+@njit(cache=True, parallel=True)
+def multiphase_rates(x, v, rho, mass, p, phase, kind, vw, cells, start, nx, ny, dtag, reach, ktag, prm, c0, hyd, mu,
+                     acc, drho, mu_max):
+    """acc (N, 3), drho (N,), mu_max (N,) of every particle over the cell rows (each particle
+    sums its own pairs: no races, the same result for any number of threads); returns
+    (max mu_max, max |a|^2) for the time-step limits. See the module docstring."""
+    n = x.shape[0]
+    mu_all = 0.0
+    a2_all = 0.0
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        m, a2 = _rows(lo, min(lo + ROWS, n), x, v, rho, mass, p, phase, kind, vw, cells, start, nx, ny, dtag, reach,
+                      ktag, prm, c0, hyd, mu, acc, drho, mu_max)
+        mu_all = max(mu_all, m)
+        a2_all = max(a2_all, a2)
+    return mu_all, a2_all
+
+
+@njit(cache=True, parallel=True)
+def multiphase_wall_forces(sel, x, v, rho, mass, p, phase, kind, cells, start, nx, ny, dtag, reach, ktag, prm, c0,
+                           hyd, mu, out):
+    """The force (n, 3) [N] of the fluid on each selected wall particle i: minus the sum over
+    fluid j of m_j times the acceleration j gets from i (pressure and artificial viscosity;
+    prm.laminar off)."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for k in prange(sel.shape[0]):
+        i = sel[k]
+        f0 = f1 = f2 = 0.0
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    if kind[j] != 0:
+                        continue
+                    t = _pair(j, i, x, v, rho, mass, p, phase, kind, v, dim, kcode, prm, c0, hyd, mu)
+                    f0 -= mass[j] * t[0]
+                    f1 -= mass[j] * t[1]
+                    f2 -= mass[j] * t[2]
+        out[k, 0] = f0
+        out[k, 1] = f1
+        out[k, 2] = f2
+
+
+@register_scheme
+@dataclass
+class MultiphaseWCSPH(WCSPH):
+    """Several weakly-compressible fluids (physics/phases.py), Colagrossi & Landrini (2003).
+
+    Besides WCSPH's models: phases (PhaseTable), the per-phase equation of state, speeds of sound
+    and viscosities. Reads the particle field "phase" (int8, made by System from the blocks'
+    phase names)."""
+
+    phases: PhaseTable | None = None
+
+    name = "multiphase"
+    options = ("coef_sound", "c0", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure", "phases")
+    wall_treatments = ("dynamic",)
+    uses_pair_list = False
+    couples_bodies = False
+    multiphase = True  # it holds several fluids: the case's [[phase]] tables (case/model.py)
+    reads = ("v", "rho", "mass", "kind", "phase", "mirror")
+
+    def __post_init__(self):
+        super().__post_init__()
+        ph = self.phases
+        self._c0 = np.ascontiguousarray(ph.c0)
+        self._hyd = np.ascontiguousarray(ph.rho0 / ph.c0**2)
+        self._mu = np.ascontiguousarray(ph.mu) if self.laminar is not None else np.zeros(len(ph.names))
+        self._b = np.ascontiguousarray(ph.b)
+        self._system = None
+
+    @classmethod
+    def from_case(cls, case, treatments) -> "MultiphaseWCSPH":
+        ph = PhaseTable.of(case)
+        w = ph.wall
+        eos = Tait(float(ph.rho0[w]), float(ph.c0.max()), gamma=float(ph.gamma[w]), background=case.background_pressure)
+        laminar = case.viscosity == "laminar" and float(ph.nu.max()) > 0
+        return cls(kernel=get_kernel(case.kernel), h=case.h, eos=eos, dim=case.dim, gravity=_vec3(case.gravity, case.dim),
+                   viscosity=ArtificialViscosity(case.alpha, case.beta),
+                   diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
+                   laminar=LaminarViscosity(float(ph.nu.max())) if laminar else None,
+                   treatments=tuple(treatments), phases=ph)
+
+    @classmethod
+    def validate(cls, case) -> None:
+        if case.c0 is None and case.g_norm == 0 and any(p.c0 is None for p in case.phases):
+            raise CaseError("c0: got None; allowed: a speed of sound (the case's or every phase's) when there is "
+                            "no gravity")
+        if case.density != "continuity":
+            raise CaseError(f"density: got {case.density!r}; allowed: continuity with scheme = 'multiphase'")
+
+    def _buffers(self, n: int):
+        """WCSPH's rate arrays without its packed rows (this loop reads the particle arrays)."""
+        if n != self._n:
+            self.p = np.zeros(n)
+            self.work = np.zeros((n, 6))
+            self.acc = self.work[:, 0:3]
+            self.drho = self.work[:, 3]
+            self.mu_max = self.work[:, 5]
+            self.vw = None
+            self._n = n
+
+    def density_bounds(self, rho0: float) -> tuple[float, float]:
+        """Half the lightest phase's rho0 to twice the densest's."""
+        return 0.5 * float(self.phases.rho0.min()), 2.0 * float(self.phases.rho0.max())
+
+    def setup(self, system, integrator) -> None:
+        super().setup(system, integrator)
+        self._system = system
+
+    def update_pressure(self, ps) -> None:
+        self._buffers(ps.n)
+        phase_pressure(ps.rho, ps.phase, self.phases.rho0, self._b, self.phases.gamma, self.eos.background, self.p)
+
+    def _constants(self, laminar: bool) -> MultiphaseConstants:
+        key = ("mp", laminar)
+        prm = self._prm.get(key)
+        if prm is None:
+            h = self.h
+            g = self.gravity
+            prm = self._prm[key] = MultiphaseConstants(
+                fac_g=self._sigma / h ** (self.dim + 2), inv_h=1.0 / h, h=h, r2max=self.radius**2, eta2=0.01 * h * h,
+                eta2_lap=1e-6 * h * h, alpha_h=self.viscosity.alpha * h, beta=self.viscosity.beta,
+                delta_h=self.diffusion.delta * h if self.diffusion is not None else 0.0,
+                gx=float(g[0]), gy=float(g[1]), gz=float(g[2]), laminar=1 if laminar else 0)
+        return prm
+
+    def rates(self, ps, cl: CellList, sync=None):
+        """Rates of the sorted particle set `ps`: (acc, drho); also sets p and mu_max."""
+        self.update_pressure(ps)
+        cells, start, nx, ny, dim, reach = cl.args
+        vw = ps.v
+        laminar = self.laminar is not None
+        if laminar:
+            if self.vw is None or self.vw.shape[0] != ps.n:
+                self.vw = np.zeros((ps.n, 3))
+            vw = self.vw
+            off = ps.mirror
+            no_slip_velocity(ps.x, ps.v, ps.kind, off, cl.cells_of(ps.x + off), cells, start, nx, ny, (0,) * dim,
+                             reach, self._ktag, 1.0 / self.h, self.radius**2, vw)
+            apply_slip(ps, vw)
+        self._largest = multiphase_rates(ps.x, ps.v, ps.rho, ps.mass, self.p, ps.phase, ps.kind, vw, cells, start, nx,
+                                         ny, (0,) * dim, reach, self._ktag, self._constants(laminar), self._c0,
+                                         self._hyd, self._mu, self.acc, self.drho, self.mu_max)
+        return self.acc, self.drho
+
+    def wall_forces(self, view, cl, selection, p, out) -> None:
+        cells, start, nx, ny, dim, reach = cl.args
+        multiphase_wall_forces(np.asarray(selection, dtype=np.int64), view.x, view.v, view.rho, view.mass, p,
+                               view.phase, view.kind, cells, start, nx, ny, (0,) * dim, reach, self._ktag,
+                               self._constants(False), self._c0, self._hyd, self._mu, out)
+
+    def summary_numbers(self) -> dict:
+        """Each phase's mass [kg] now and its change since the start (particles taken out)."""
+        s = self._system
+        if s is None:
+            return {}
+        ps = s.particles
+        out = {}
+        for k, name in enumerate(self.phases.names):
+            sel = (ps.kind == 0) & (ps.phase == k)
+            out[f"mass_{name}"] = float(ps.mass[sel].sum())
+            out[f"particles_{name}"] = int(sel.sum())
+        return out
+
+    def summary_line(self, case) -> str:
+        ph = self.phases
+        return "phases " + ", ".join(f"{n} (rho0 {r:g} kg/m^3, c0 {c:.4g} m/s)"
+                                     for n, r, c in zip(ph.names, ph.rho0, ph.c0))
+
+    def preflight(self, system, report) -> float:
+        """WCSPH's Mach check against the slowest phase's speed of sound; the step at rest from
+        the fastest."""
+        from ..check import MAX_MACH
+
+        case = system.case
+        ph = self.phases
+        h = case.h
+        c_min, c_max = float(ph.c0.min()), float(ph.c0.max())
+        v_col = math.sqrt(2 * case.g_norm * sum(b.shape.hi[-1] - b.shape.lo[-1] for b in case.fluids))
+        ps = system.particles
+        v_init = float(np.sqrt((ps.v**2).sum(axis=1)).max(initial=0.0))
+        v_exp = max(v_col, v_init, system.wall_speed)
+        mach = v_exp / c_min
+        report.numbers.update(c0=c_max, c0_min=c_min, v_expected=v_exp, mach=mach)
+        for n, r, c, nu in zip(ph.names, ph.rho0, ph.c0, ph.nu):
+            report.lines.append(f"phase {n}: rho0 {r:g} kg/m^3, c0 {c:.4g} m/s, nu {nu:g} m^2/s")
+        report.lines.append(f"expected largest speed {v_exp:.3g} m/s: Mach {mach:.3f} against the slowest phase")
+        if mach > MAX_MACH:
+            report.problems.append(f"the slowest speed of sound, {c_min:.4g} m/s, is too slow for speeds of "
+                                   f"{v_exp:.3g} m/s (Mach {mach:.3f} > {MAX_MACH}); raise it to >= "
+                                   f"{v_exp / MAX_MACH:.4g}")
+        return case.cfl * min(h / c_max, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
+
+    def time_step_limits(self) -> tuple[float, float]:
+        """(dt_cv, dt_f) as WCSPH's, with the fastest phase's speed of sound."""
+        h = self.h
+        mu, a2 = self._largest
+        dt_cv = h / (float(self._c0.max()) + mu)
+        dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
+        return dt_cv, dt_f

@@ -1,0 +1,148 @@
+"""The validation cases of several fluids (schemes/multiphase.py): the Rayleigh-Taylor
+instability's growth rate against the viscous linear theory, and an oil drop splashing into
+water (conservation: each phase's mass, no escapes; where the oil ends up)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..viz.snapshot import figure_module
+from .cases import Context, Metric, Outcome, _n, _save
+
+
+def linear_growth_rate(atwood: float, g: float, k: float, nu: float) -> float:
+    """s = sqrt(A g k + nu^2 k^4) - nu k^2 [1/s]: the growth rate of a small interface wave of
+    wavenumber k between fluids of equal kinematic viscosity nu (the viscous approximation of
+    Chandrasekhar 1961, ch. X, used by the issue: within a few % of the exact dispersion
+    relation for these parameters)."""
+    return float(np.sqrt(atwood * g * k + nu**2 * k**4) - nu * k**2)
+
+
+def interface_amplitude(run, k: float, y0: float) -> tuple[np.ndarray, np.ndarray]:
+    """(t, eta): the amplitude of the mode cos(k x) of the fluid's vertical displacement since
+    t = 0, the least-squares fit of eta cos(k x_0) exp(-k |y_0 - y0|) (the linear mode's
+    displacement field, x_0 and y_0 each particle's start) to every fluid particle's."""
+    f0 = run.frame(0)
+    o0 = np.argsort(f0["id"])
+    x0 = f0["x"][o0]
+    fluid = f0["kind"][o0] == 0
+    w = np.cos(k * x0[fluid, 0]) * np.exp(-k * np.abs(x0[fluid, -1] - y0))
+    ts, eta = [], []
+    for i in range(len(run)):
+        f = run.frame(i)
+        x = f["x"][np.argsort(f["id"])]
+        dy = x[fluid, -1] - x0[fluid, -1]
+        ts.append(f["t"])
+        eta.append(float(np.sum(dy * w) / np.sum(w * w)))
+    return np.array(ts), np.array(eta)
+
+
+def fit_growth(t: np.ndarray, eta: np.ndarray, k: float, k_eta_max: float = 0.1) -> tuple[float, float]:
+    """(s, t_max): the rate s of eta = a exp(s t) + b exp(-s t) fitted by least squares over
+    the frames from t = 0 while k |eta| <= k_eta_max (the linear regime), t_max the last used."""
+    use = np.cumprod(k * np.abs(eta) <= k_eta_max).astype(bool)
+    tt, ee = t[use], eta[use]
+    best = (np.inf, np.nan)
+    for s in np.linspace(0.05, 5.0, 4951):
+        m = np.stack([np.exp(s * tt), np.exp(-s * tt)], axis=1)
+        c = np.linalg.lstsq(m, ee, rcond=None)[0]
+        r = float(np.sum((m @ c - ee) ** 2))
+        if r < best[0]:
+            best = (r, float(s))
+    return best[1], float(tt[-1])
+
+
+def rayleigh_taylor(ctx: Context) -> Outcome:
+    """The built-in rayleigh-taylor case: the growth rate of its interface wave while
+    k eta <= 0.1 against the viscous linear theory (target 10 %), at dp = 0.02 m and 0.01 m,
+    judged at the finer; the quick run (dp = 0.025 m) is reported, not judged. The figure shows
+    the amplitudes and the late interface."""
+    dps = (0.025,) if ctx.quick else (0.02, 0.01)
+    runs = [ctx.simulate("rayleigh-taylor", tag=f"dp{dp:g}", dp=dp) for dp in dps]
+    res = runs[-1][0]
+    case = res.system.case
+    light, heavy = (p.rho0 for p in case.phases)
+    atwood = (heavy - light) / (heavy + light)
+    box = case.fluids[0].shape
+    k = 2.0 * np.pi / float(box.hi[0] - box.lo[0])
+    y0 = float(box.hi[-1])
+    s_th = linear_growth_rate(atwood, case.g_norm, k, case.nu)
+    w0 = case.fluids[0].flow_speed
+    plt = figure_module()
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [1.4, 1]})
+    fits = []
+    for dp, (r, run, _) in zip(dps, runs):
+        t, eta = interface_amplitude(run, k, y0)
+        s, t_max = fit_growth(t, eta, k)
+        fits.append((dp, s, t_max))
+        ax.semilogy(t[1:], np.abs(eta[1:]), "o", ms=3, label=f"lisse, dp = {dp:g} m: s = {s:.3f} 1/s")
+    ax.semilogy(t[1:], w0 / s_th * np.sinh(s_th * t[1:]), "k--", lw=1,
+                label=f"linear theory, s = {s_th:.3f} 1/s: (w0 / s) sinh(s t)")
+    ax.axhline(0.1 / k, color="0.6", lw=0.8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("interface amplitude eta [m]")
+    ax.legend(fontsize=8)
+    ax.set_title(f"Rayleigh-Taylor, A = {atwood:.2g}: fits while k eta <= 0.1 (grey line)")
+    last = runs[-1][1].frame(-1)
+    fl = last["kind"] == 0
+    for ph, colour in ((0, "tab:blue"), (1, "tab:red")):
+        sel = fl & (last["phase"] == ph)
+        bx.scatter(last["x"][sel, 0], last["x"][sel, 1], s=0.3, c=colour, label=case.phases[ph].name)
+    bx.set_aspect("equal")
+    bx.set_title(f"dp = {dps[-1]:g} m, t = {last['t']:.2f} s")
+    bx.legend(fontsize=8, markerscale=8)
+    dp, s, t_max = fits[-1]
+    metrics = [Metric(f"growth rate vs the viscous linear theory (k eta <= 0.1), dp = {dp:g} m",
+                      abs(s / s_th - 1) * 100, None if ctx.quick else 10.0, unit="%")]
+    metrics += [Metric(f"growth rate / theory at dp = {d:g} m", v / s_th, None) for d, v, _ in fits[:-1]]
+    metrics.append(Metric("escaped particles", sum(r.summary["n_escaped"] for r, _, _ in runs), 0))
+    return Outcome("rayleigh-taylor", metrics, [_save(fig, ctx.figure("rayleigh-taylor"))], _n(res),
+                   sum(w for _, _, w in runs), ", ".join(f"dp = {d:g} m" for d in dps) + f", t_end = {case.t_end:g} s",
+                   "Fits of a e^(st) + b e^(-st) to the amplitude from t = 0 while k eta <= 0.1: "
+                   + "; ".join(f"dp = {d:g} m: s = {v:.4g} 1/s over t <= {tm:.2f} s" for d, v, tm in fits)
+                   + f", against {s_th:.4g}."
+                   + (" The rate falls as the resolution rises: agreement at a coarse resolution is not "
+                      "convergence (docs/results.md)." if len(fits) > 1 and fits[-1][1] < fits[0][1] else "")
+                   + " Each phase's mass is exact (summary.json, mass_NAME).")
+
+
+def drop_oil(ctx: Context) -> Outcome:
+    """The built-in drop-oil case: each phase's mass exact (its particle count kept), no
+    escapes; reported, the oil's height against the pool's surface at the end (it floats) and
+    snapshots coloured by phase."""
+    kw = dict(dp=0.01, t_end=0.5) if ctx.quick else {}
+    res, run, wall = ctx.simulate("drop-oil", **kw)
+    case = res.system.case
+    first = run.frame(0)
+    plt = figure_module()
+    shown = [0, len(run) // 4, len(run) // 2, len(run) - 1]
+    fig, axes = plt.subplots(1, len(shown), figsize=(12, 3.2), sharey=True)
+    for ax, i in zip(axes, shown):
+        f = run.frame(i)
+        fl = f["kind"] == 0
+        for ph, colour in ((0, "tab:blue"), (1, "tab:orange")):
+            sel = fl & (f["phase"] == ph)
+            ax.scatter(f["x"][sel, 0], f["x"][sel, 1], s=0.3 if ph == 0 else 1.5, c=colour)
+        ax.set_xlim(0.2, 0.8)
+        ax.set_ylim(0.0, 0.6)
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {f['t']:.2f} s", fontsize=9)
+    fig.suptitle("drop-oil: an oil drop (orange, 900 kg/m^3) into water (blue)", fontsize=10)
+    last = run.frame(-1)
+    counts = [[int(np.sum((f["kind"] == 0) & (f["phase"] == k))) for k in range(len(case.phases))]
+              for f in (first, last)]
+    oil = (last["kind"] == 0) & (last["phase"] == 1)
+    water = (last["kind"] == 0) & (last["phase"] == 0)
+    surface = float(np.percentile(last["x"][water, 1], 99))
+    m0 = [n * p.rho0 * case.dp**case.dim for n, p in zip(counts[0], case.phases)]
+    change = max(abs(res.summary[f"mass_{p.name}"] / m - 1.0) for p, m in zip(case.phases, m0))
+    metrics = [Metric("mass of each phase, largest relative change over the run", change, 1e-12),
+               Metric("escaped particles", res.summary["n_escaped"], 0),
+               Metric("oil's mean height at the end above the pool's surface (99th percentile of water)",
+                      float(last["x"][oil, 1].mean()) - surface, None, unit="m")]
+    return Outcome("drop-oil", metrics, [_save(fig, ctx.figure("drop-oil"))], _n(res), wall,
+                   f"dp = {case.dp:g} m, t_end = {case.t_end:g} s",
+                   "No reference data: conservation checks and a picture. Without surface tension the drop breaks "
+                   "into a sheet as it enters; the oil is carried down by its momentum, then rises back.")
+
+
+CASES = {"rayleigh-taylor": rayleigh_taylor, "drop-oil": drop_oil}
