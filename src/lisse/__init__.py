@@ -11,6 +11,7 @@ from .case import Case, CaseError, FluidBlock, Wall, load_case  # noqa: E402
 from .cases import BUILTIN, builtin_case  # noqa: E402
 from .io import load_run  # noqa: E402
 from .physics.phases import Phase  # noqa: E402
+from .physics.surface_tension import Tension  # noqa: E402
 from .simulation import Result, Simulation  # noqa: E402
 
 
@@ -20,4 +21,4 @@ def run(name: str, out=None, threads=None, progress=False, **overrides) -> Resul
 
 
 __all__ = ["BUILTIN", "Body", "Case", "CaseError", "FluidBlock", "Result", "Simulation", "builtin_case", "load_case", "load_run",
-           "Phase", "run", "Wall"]
+           "Phase", "run", "Tension", "Wall"]

@@ -101,6 +101,8 @@ class Case:
                         "mass, initial velocity and omega, fixed degrees of freedom (bodies/body.py)")
     phases: tuple = opt((), "", "fluid phases ([[phase]] tables: name, rho0, c0, nu, gamma; physics/phases.py) "
                         "that the fluid blocks name; needs scheme = \"multiphase\"")
+    tensions: tuple = opt((), "", "surface tension between two phases ([[tension]] tables: phases = [a, b], sigma "
+                          "[N/m]; physics/surface_tension.py), one pair at most for now")
     description: str = opt("", "", "one line saying what the case shows")
     rho0: float = opt(1000.0, "kg/m^3", "reference density of the fluid")
     gravity: tuple = opt((0.0, -9.81), "m/s^2", "gravity vector (dim components)")
@@ -166,6 +168,7 @@ class Case:
         object.__setattr__(self, "periodic", tuple(self.periodic))
         object.__setattr__(self, "bodies", tuple(self.bodies))
         object.__setattr__(self, "phases", tuple(self.phases))
+        object.__setattr__(self, "tensions", tuple(self.tensions))
         if isinstance(self.frame_fields, list):
             object.__setattr__(self, "frame_fields", tuple(self.frame_fields))
         self.validate()
@@ -343,6 +346,15 @@ class Case:
                     "[[phase]] tables")
             if b.phase is not None and b.density is not None:
                 bad(f"fluids[{k}].density", b.density, "unset with a phase (the phase's rho0 gives it)")
+        from ..physics.surface_tension import Tension
+
+        for k, t in enumerate(self.tensions):
+            if not isinstance(t, Tension):
+                bad(f"tensions[{k}]", t, "a Tension (lisse.physics.surface_tension.Tension; a [[tension]] table)")
+            t.validate(f"tensions[{k}]", names)
+        if len(self.tensions) > 1:
+            bad("tensions", [list(t.phases) for t in self.tensions], "one [[tension]] table (the tension of several "
+                "pairs of phases is not built yet)")
 
     @property
     def wall_rho0(self) -> float:

@@ -34,7 +34,8 @@ def reference_markdown() -> str:
            "(`lisse.Case(...)`) take the same names. Made from the schema by "
            "`python -m lisse.case.reference`; a test checks that this page matches it.", "",
            "## Case fields", "", "| field | default | unit | meaning |", "|---|---|---|---|"]
-    toml_names = {"fluids": "fluid", "walls": "wall", "bodies": "body", "probes": "probe", "phases": "phase"}
+    toml_names = {"fluids": "fluid", "walls": "wall", "bodies": "body", "probes": "probe", "phases": "phase",
+                  "tensions": "tension"}
     for f in dataclasses.fields(Case):
         name = toml_names.get(f.name, f.name)
         unit = f.metadata.get("unit", "") or ""
@@ -106,7 +107,9 @@ def reference_markdown() -> str:
             "| `rho0` | - | reference density [kg/m^3] |",
             "| `c0` | the case's | speed of sound [m/s] |",
             "| `nu` | the case's | kinematic viscosity [m^2/s] of the laminar model (mu = rho0 nu) |",
-            "| `gamma` | `7` | exponent of its Tait law (1.4 for air) |",
+            "| `gamma` | `7` | exponent of its Tait law (1.4 for air) |", "",
+            "A `[[tension]]` table gives the surface tension between two phases (physics/surface_tension.py, "
+            "the continuum surface force): `phases = [\"a\", \"b\"]` and `sigma` [N/m]; one table at most for now.",
             "", "## Probes", "", "A `[[probe]]` table has `kind`, `name` and the fields below.", ""]
     for kind, cls in PROBE_KINDS.items():
         out += [f"### `{kind}`", "", _first_paragraph(inspect.getmodule(cls)), "", "| field | default |", "|---|---|"]

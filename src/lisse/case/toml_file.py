@@ -31,6 +31,9 @@ TOML is data only: reading a case file never executes code. Layout (SI units):
     [[phase]]              # a fluid of a multiphase case (scheme = "multiphase"): name, rho0,
     name = "oil"           # optional c0, nu, gamma (physics/phases.py); each [[fluid]] then
     rho0 = 900.0           # names its phase: phase = "oil"
+    [[tension]]            # surface tension between two phases [N/m]
+    phases = ["water", "oil"]
+    sigma = 0.03
 
     [[probe]]              # kind = "wall_pressure" | "surge_front" | "column_height"
     kind = "surge_front"
@@ -73,7 +76,7 @@ def _scalar_types() -> dict:
 
 
 _SCALAR_TYPES = _scalar_types()
-_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "body", "phase", "probe", "periodic", "domain",
+_TOP = set(_SCALAR_TYPES) | {"gravity", "fluid", "wall", "body", "phase", "tension", "probe", "periodic", "domain",
                              "frame_fields"}
 _FLUID_STATE = ("density", "pressure", "temperature", "flow_speed")
 
@@ -363,6 +366,7 @@ def case_from_dict(data: dict, source: str = "case", base: Path | None = None) -
         else:
             walls.append(Wall(_shape(where, t, dim, base), **extra))
     kw["phases"] = tuple(_phase(f"phase[{k}]", t) for k, t in enumerate(_list_of_tables(data, "phase")))
+    kw["tensions"] = tuple(_tension(f"tension[{k}]", t) for k, t in enumerate(_list_of_tables(data, "tension")))
     kw["bodies"] = tuple(_body(f"body[{k}]", t, dim, base) for k, t in enumerate(_list_of_tables(data, "body")))
     if "domain" in data:
         kw["domain"] = _box("domain", data["domain"], dim, Box)
@@ -387,6 +391,17 @@ def _phase(where: str, t: dict):
             raise CaseError(f"{where}.{k}: missing; a phase needs name and rho0")
     args = {k: _typed(f"{where}.{k}", t[k], float) for k in ("rho0", "c0", "nu", "gamma") if k in t}
     return Phase(_typed(f"{where}.name", t["name"], str), **args)
+
+
+def _tension(where: str, t: dict):
+    from ..physics.surface_tension import Tension
+
+    _table(where, t, {"phases", "sigma"})
+    for k in ("phases", "sigma"):
+        if k not in t:
+            raise CaseError(f"{where}.{k}: missing; a tension needs phases = [a, b] and sigma")
+    return Tension(_names(f"{where}.phases", t["phases"], "two phase names, e.g. [\"water\", \"oil\"]"),
+                   _typed(f"{where}.sigma", t["sigma"], float))
 
 
 def _body(where: str, t: dict, dim: int, base: Path):
@@ -461,6 +476,8 @@ def case_to_toml(case: Case) -> str:
                 lines.append(f"{k} = {_fmt(float(getattr(ph, k)))}")
         if ph.gamma != 7.0:
             lines.append(f"gamma = {_fmt(float(ph.gamma))}")
+    for ten in case.tensions:
+        lines += ["", "[[tension]]", f"phases = {_fmt(list(ten.phases))}", f"sigma = {_fmt(float(ten.sigma))}"]
     for b in case.fluids:
         lines += ["", "[[fluid]]", _shape_toml(b.shape)]
         if b.phase is not None:

@@ -33,6 +33,15 @@ heavy fluid through it (its pressure rises by rho0_light c0^2 per unit of relati
 1000 times too little against water). Their density follows the same rho_i sum_j V_j form, so a
 wall feels a light fluid as much as a heavy one.
 
+Surface tension between two phases (a [[tension]] table): the continuum surface force of
+physics/surface_tension.py, two more passes after the rates (the colour gradient, then the
+curvature and the force added to acc), and the capillary time-step limit.
+
+Not built yet: the Verlet list (the loop runs over cell rows, each particle summing its own
+pairs, so the particles are sorted at every evaluation), single precision, ghost, repulsive and
+mirror walls, rigid bodies, health bounds per phase (the check allows half the lightest rho0 to
+twice the densest), several tension pairs.
+
 Units: SI (rho [kg/m^3], p [Pa], mu [Pa s], accelerations [m/s^2]).
 """
 from __future__ import annotations
@@ -52,6 +61,7 @@ from ..neighbours.cell_list import CellList, offsets, row_range
 from ..physics.diffusion import DeltaSPH
 from ..physics.eos import Tait
 from ..physics.phases import PhaseTable
+from ..physics.surface_tension import Tension, capillary_time_step, colour_gradient, tension_acceleration
 from ..physics.viscosity import ArtificialViscosity, LaminarViscosity
 from ..row_ranges import ROWS, serial_rows
 from .base import register_scheme
@@ -236,9 +246,11 @@ class MultiphaseWCSPH(WCSPH):
     phase names)."""
 
     phases: PhaseTable | None = None
+    tension: Tension | None = None  # surface tension between two phases (physics/surface_tension.py)
 
     name = "multiphase"
-    options = ("coef_sound", "c0", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure", "phases")
+    options = ("coef_sound", "c0", "alpha", "beta", "delta", "viscosity", "nu", "background_pressure", "phases",
+               "tensions")
     wall_treatments = ("dynamic",)
     uses_pair_list = False
     couples_bodies = False
@@ -253,6 +265,10 @@ class MultiphaseWCSPH(WCSPH):
         self._mu = np.ascontiguousarray(ph.mu) if self.laminar is not None else np.zeros(len(ph.names))
         self._b = np.ascontiguousarray(ph.b)
         self._system = None
+        t = self.tension
+        self._tension = (ph.index(t.phases[0]), ph.index(t.phases[1]), float(t.sigma)) if (
+            t is not None and t.sigma > 0) else None
+        self.kappa = np.zeros(0)  # the curvature of the last rates [1/m] (surface tension)
 
     @classmethod
     def from_case(cls, case, treatments) -> "MultiphaseWCSPH":
@@ -264,7 +280,7 @@ class MultiphaseWCSPH(WCSPH):
                    viscosity=ArtificialViscosity(case.alpha, case.beta),
                    diffusion=DeltaSPH(case.delta) if case.delta > 0 else None,
                    laminar=LaminarViscosity(float(ph.nu.max())) if laminar else None,
-                   treatments=tuple(treatments), phases=ph)
+                   treatments=tuple(treatments), phases=ph, tension=case.tensions[0] if case.tensions else None)
 
     @classmethod
     def validate(cls, case) -> None:
@@ -327,7 +343,24 @@ class MultiphaseWCSPH(WCSPH):
         self._largest = multiphase_rates(ps.x, ps.v, ps.rho, ps.mass, self.p, ps.phase, ps.kind, vw, cells, start, nx,
                                          ny, (0,) * dim, reach, self._ktag, self._constants(laminar), self._c0,
                                          self._hyd, self._mu, self.acc, self.drho, self.mu_max)
+        if self._tension is not None:
+            self._surface_tension(ps, cl)
         return self.acc, self.drho
+
+    def _surface_tension(self, ps, cl) -> None:
+        """Add the continuum surface force (physics/surface_tension.py) to the rates' acc."""
+        pa, pb, sigma = self._tension
+        cells, start, nx, ny, dim, reach = cl.args
+        if self.kappa.shape[0] != ps.n:
+            self.kappa = np.zeros(ps.n)
+            self._grad = np.zeros((ps.n, 3))
+        h = self.h
+        fac_g, inv_h, r2 = self._sigma / h ** (dim + 2), 1.0 / h, self.radius**2
+        dtag = (0,) * dim
+        colour_gradient(ps.x, ps.mass, ps.rho, ps.phase, ps.kind, pa, pb, cells, start, nx, ny, dtag, reach,
+                        self._ktag, fac_g, inv_h, r2, self._grad)
+        tension_acceleration(ps.x, ps.mass, ps.rho, ps.phase, ps.kind, pa, pb, self._grad, 0.01 / h, sigma, cells,
+                             start, nx, ny, dtag, reach, self._ktag, fac_g, inv_h, r2, self.kappa, self.acc)
 
     def wall_forces(self, view, cl, selection, p, out) -> None:
         cells, start, nx, ny, dim, reach = cl.args
@@ -378,9 +411,12 @@ class MultiphaseWCSPH(WCSPH):
         return case.cfl * min(h / c_max, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
 
     def time_step_limits(self) -> tuple[float, float]:
-        """(dt_cv, dt_f) as WCSPH's, with the fastest phase's speed of sound."""
+        """(dt_cv, dt_f) as WCSPH's, with the fastest phase's speed of sound; dt_f also at most the
+        capillary limit where there is surface tension."""
         h = self.h
         mu, a2 = self._largest
         dt_cv = h / (float(self._c0.max()) + mu)
         dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
+        if self._tension is not None:  # capillary waves (physics/surface_tension.py)
+            dt_f = min(dt_f, capillary_time_step(float(self.phases.rho0.min()), h, self._tension[2]))
         return dt_cv, dt_f

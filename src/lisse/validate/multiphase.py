@@ -1,6 +1,8 @@
 """The validation cases of several fluids (schemes/multiphase.py): the Rayleigh-Taylor
-instability's growth rate against the viscous linear theory, and an oil drop splashing into
-water (conservation: each phase's mass, no escapes; where the oil ends up)."""
+instability's growth rate against the viscous linear theory, an oil drop splashing into water
+(conservation: each phase's mass, no escapes; where the oil ends up), and surface tension
+(physics/surface_tension.py): a static drop's pressure jump against Laplace's sigma / R and an
+oscillating drop's period against the linear theory."""
 from __future__ import annotations
 
 import numpy as np
@@ -145,4 +147,108 @@ def drop_oil(ctx: Context) -> Outcome:
                    "into a sheet as it enters; the oil is carried down by its momentum, then rises back.")
 
 
-CASES = {"rayleigh-taylor": rayleigh_taylor, "drop-oil": drop_oil}
+def _drop(f, centre):
+    """(drop particles, distance of every particle from centre) of a frame."""
+    d = np.hypot(f["x"][:, 0] - centre[0], f["x"][:, 1] - centre[1])
+    return (f["kind"] == 0) & (f["phase"] == 1), d
+
+
+def static_drop(ctx: Context) -> Outcome:
+    """The built-in static-drop case: the pressure inside (beyond 2 h of the interface) less the
+    pressure outside, mean over the second half of the run, against sigma / R (target 3 %), at
+    dp = 0.02 m and 0.01 m (quick: 0.02 m, 1 s); the largest spurious speed at the end reported
+    against the capillary speed sigma / mu."""
+    runs = ([ctx.simulate("static-drop", tag="dp0.02", t_end=1.0)] if ctx.quick else
+            [ctx.simulate("static-drop", tag=f"dp{dp:g}", dp=dp) for dp in (0.02, 0.01)])
+    case = runs[-1][0].system.case
+    circle = case.fluids[1].shape
+    R, centre = float(circle.radius), tuple(circle.centre)
+    sigma = case.tensions[0].sigma
+    plt = figure_module()
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 3.8))
+    rows = []
+    for r, run, _ in runs:
+        h = r.system.case.h
+        ts, jumps, speeds = [], [], []
+        for i in range(len(run)):
+            f = run.frame(i)
+            drop, d = _drop(f, centre)
+            fl = f["kind"] == 0
+            jumps.append(f["p"][fl & (d < R - 2 * h)].mean() - f["p"][fl & (d > R + 2 * h)].mean())
+            speeds.append(float(np.hypot(*f["v"][fl, :2].T).max()))
+            ts.append(f["t"])
+        ts, jumps = np.array(ts), np.array(jumps)
+        late = ts >= ts[-1] / 2
+        rows.append((r.system.case.dp, float(jumps[late].mean()), speeds[-1]))
+        ax.plot(ts, jumps / (sigma / R), "o-", ms=3, label=f"dp = {r.system.case.dp:g} m")
+    ax.axhline(1.0, color="k", ls="--", lw=1, label="Laplace, sigma / R")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("(p_in - p_out) / (sigma / R)")
+    ax.legend(fontsize=8)
+    ax.set_title(f"static drop, R = {R:g} m, sigma = {sigma:g} N/m")
+    f = runs[-1][1].frame(-1)
+    fl = f["kind"] == 0
+    sc = bx.scatter(f["x"][fl, 0], f["x"][fl, 1], s=1, c=f["p"][fl] - case.background_pressure, cmap="viridis")
+    fig.colorbar(sc, ax=bx, label="p - p_b [Pa]")
+    bx.set_aspect("equal")
+    bx.set_title(f"pressure at t = {f['t']:.2f} s")
+    mu = case.phases[0].rho0 * case.nu
+    dp, jump, speed = rows[-1]
+    metrics = [Metric(f"pressure jump vs sigma / R, dp = {dp:g} m", abs(jump / (sigma / R) - 1) * 100, 3.0, unit="%")]
+    metrics += [Metric(f"pressure jump / (sigma / R) at dp = {d:g} m", j / (sigma / R), None) for d, j, _ in rows[:-1]]
+    metrics.append(Metric("largest spurious speed at the end / (sigma / mu)", speed / (sigma / mu), None))
+    return Outcome("static-drop", metrics, [_save(fig, ctx.figure("static-drop"))], _n(runs[-1][0]),
+                   sum(w for _, _, w in runs), ", ".join(f"dp = {d:g} m" for d, _, _ in rows) + f", t_end = "
+                   f"{case.t_end:g} s", "; ".join(f"dp = {d:g} m: jump {j:.4g} Pa against {sigma / R:.4g}, largest "
+                                                  f"speed {v:.3g} m/s" for d, j, v in rows)
+                   + ". The jump oscillates with the drop's acoustic breathing; the mean over the second half is judged.")
+
+
+def oscillating_drop(ctx: Context) -> Outcome:
+    """The built-in oscillating-drop case: the period of its mode-2 oscillation (from the zero
+    crossings of the drop's second moment <x^2> - <y^2>) against the linear theory (target 5 %),
+    at dp = 0.01 m; the quick run (dp = 0.02 m, 4 s) is reported."""
+    kw = dict(dp=0.02, t_end=4.0, frames=80) if ctx.quick else {}
+    res, run, wall = ctx.simulate("oscillating-drop", **kw)
+    case = res.system.case
+    sigma = case.tensions[0].sigma
+    rho_in, rho_out = case.phases[1].rho0, case.phases[0].rho0
+    ts, ms = [], []
+    for i in range(len(run)):
+        f = run.frame(i)
+        d = (f["kind"] == 0) & (f["phase"] == 1)
+        x = f["x"][d, :2] - f["x"][d, :2].mean(axis=0)
+        ts.append(f["t"])
+        ms.append(float(np.mean(x[:, 0] ** 2) - np.mean(x[:, 1] ** 2)))
+    ts, ms = np.array(ts), np.array(ms)
+    area = float(np.sum((run.frame(0)["kind"] == 0) & (run.frame(0)["phase"] == 1))) * case.dp**2
+    R = float(np.sqrt(area / np.pi))
+    n = 2
+    period_th = 2 * np.pi / np.sqrt((n**3 - n) * sigma / ((rho_in + rho_out) * R**3))
+    z = np.flatnonzero(np.sign(ms[:-1]) != np.sign(ms[1:]))
+    tz = ts[z] - ms[z] * (ts[z + 1] - ts[z]) / (ms[z + 1] - ms[z])
+    period = float(2 * np.mean(np.diff(tz))) if len(tz) >= 2 else float("nan")
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(ts, ms * 1e3, "o-", ms=2, label=f"lisse, dp = {case.dp:g} m: T = {period:.3f} s")
+    ax.plot(ts, ms[0] * 1e3 * np.cos(2 * np.pi * ts / period_th), "k--", lw=1,
+            label=f"linear theory, T = {period_th:.3f} s (undamped)")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("<x^2> - <y^2> of the drop [1e-3 m^2]")
+    ax.legend(fontsize=8)
+    ax.set_title(f"oscillating drop, mode 2, R = {R:.3g} m, sigma = {sigma:g} N/m")
+    metrics = [Metric("mode-2 period vs the linear theory", abs(period / period_th - 1) * 100,
+                      None if ctx.quick else 5.0, unit="%"),
+               Metric("amplitude after the last measured period / at the start",
+                      float(np.abs(ms[ts >= ts[-1] - period / 2]).max() / abs(ms[0])) if np.isfinite(period) else
+                      float("nan"), None),
+               Metric("escaped particles", res.summary["n_escaped"], 0)]
+    return Outcome("oscillating-drop", metrics, [_save(fig, ctx.figure("oscillating-drop"))], _n(res), wall,
+                   f"dp = {case.dp:g} m, t_end = {case.t_end:g} s",
+                   f"period {period:.4g} s against {period_th:.4g} (zero crossings at "
+                   + ", ".join(f"{t:.3f}" for t in tz) + " s); the box's walls, 1.5 R from the drop, and the "
+                   "10 % amplitude lengthen the period by about 1 % each (estimates, not corrected).")
+
+
+CASES = {"rayleigh-taylor": rayleigh_taylor, "drop-oil": drop_oil, "static-drop": static_drop,
+         "oscillating-drop": oscillating_drop}

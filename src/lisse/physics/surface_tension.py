@@ -1,0 +1,167 @@
+"""Surface tension between two phases: the continuum surface force (CSF).
+
+Brackbill, Kothe & Zemach (1992) in the SPH form of Morris (2000, "Simulating surface tension
+with smoothed particle hydrodynamics", Int. J. Numer. Meth. Fluids 33), with the divergence of the
+unit normal corrected to first order by the inverse of sum_j V_j grad W (x_j - x_i)^T (Randles &
+Libersky 1996; Bonet & Lok 1999), so a support cut to the band of valid normals still measures
+it. For the pair
+of phases (a, b) with tension sigma [N/m], the colour c = 0 in a and 1 in b, and over fluid
+neighbours j of those two phases (V_j = m_j / rho_j):
+
+  colour gradient  n_i = sum_j V_j (c_j - c_i) grad_i W_ij                         [1/m],
+  curvature        kappa_i = -div nh,  grad nh_c = L_i sum_j V_j (nh_j - nh_i)_c grad_i W_ij,
+                   L_i = (sum_j V_j grad_i W_ij (x_j - x_i)^T)^-1, over the neighbours with
+                   |n_j| > eps (nh = n / |n|, eps = 0.01 / h)                          [1/m],
+  acceleration     a_i = sigma kappa_i n_i / rho_i                                   [m/s^2],
+
+so a drop of b in a (n pointing into it, kappa = 1/R in 2D) is squeezed until its pressure
+exceeds the outside's by sigma / R (Laplace). The force is a volume force spread over the
+kernel width of the interface; it is not pairwise antisymmetric, so momentum is conserved only
+as far as the interface is closed. Time step: dt <= sqrt(rho_min h^3 / (2 pi sigma)) (capillary
+waves; Brackbill et al. 1992, eq. 61), taken with the Courant number.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+from ..errors import CaseError
+from ..kernels.dispatch import shape_dfq
+from ..neighbours.cell_list import offsets, row_range
+
+
+@dataclass(frozen=True)
+class Tension:
+    """Surface tension sigma [N/m] between two phases, named by the case's [[phase]] names."""
+
+    phases: tuple
+    sigma: float
+
+    def validate(self, where: str, names) -> None:
+        if (not isinstance(self.phases, tuple) or len(self.phases) != 2 or self.phases[0] == self.phases[1]
+                or any(p not in names for p in self.phases)):
+            raise CaseError(f"{where}.phases: got {list(self.phases) if isinstance(self.phases, tuple) else self.phases!r}; "
+                            f"allowed: two different phase names among {', '.join(names) or 'none (no [[phase]] tables)'}")
+        s = self.sigma
+        if not (isinstance(s, (int, float)) and not isinstance(s, bool) and math.isfinite(s) and s >= 0):
+            raise CaseError(f"{where}.sigma: got {s!r}; allowed: a surface tension >= 0 [N/m]")
+
+
+@njit(cache=True, parallel=True)
+def colour_gradient(x, mass, rho, phase, kind, pa, pb, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max,
+                    grad):
+    """n_i (module docstring) of every fluid particle of phase pa or pb into grad (N, 3); 0 elsewhere."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    for i in prange(x.shape[0]):
+        g0 = g1 = g2 = 0.0
+        if kind[i] == 0 and (phase[i] == pa or phase[i] == pb):
+            ci = 1.0 if phase[i] == pb else 0.0
+            cell = cells[i]
+            for dz in range(-rz, rz + 1):
+                for dy in range(-ry, ry + 1):
+                    j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                    for j in range(j0, j1):
+                        if kind[j] != 0 or (phase[j] != pa and phase[j] != pb):
+                            continue
+                        dc = (1.0 if phase[j] == pb else 0.0) - ci
+                        if dc == 0.0:
+                            continue
+                        r0 = x[i, 0] - x[j, 0]
+                        r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+                        r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+                        rr = r0 * r0 + r1 * r1 + r2 * r2
+                        if rr >= r2max:
+                            continue
+                        s = mass[j] / rho[j] * dc * fac_g * shape_dfq(kcode, rr**0.5 * inv_h)
+                        g0 += s * r0
+                        g1 += s * r1
+                        g2 += s * r2
+        grad[i, 0] = g0
+        grad[i, 1] = g1
+        grad[i, 2] = g2
+
+
+@njit(cache=True, inline="always")
+def _solve3(m, b):
+    """x with m x = b for a 3 x 3 matrix m (Cramer's rule); (0, 0, 0, False) where m is singular."""
+    c00 = m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]
+    c01 = m[1, 2] * m[2, 0] - m[1, 0] * m[2, 2]
+    c02 = m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0]
+    det = m[0, 0] * c00 + m[0, 1] * c01 + m[0, 2] * c02
+    if abs(det) < 1e-12:
+        return 0.0, 0.0, 0.0, False
+    c10 = m[0, 2] * m[2, 1] - m[0, 1] * m[2, 2]
+    c11 = m[0, 0] * m[2, 2] - m[0, 2] * m[2, 0]
+    c12 = m[0, 1] * m[2, 0] - m[0, 0] * m[2, 1]
+    c20 = m[0, 1] * m[1, 2] - m[0, 2] * m[1, 1]
+    c21 = m[0, 2] * m[1, 0] - m[0, 0] * m[1, 2]
+    c22 = m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
+    inv = 1.0 / det
+    return ((c00 * b[0] + c10 * b[1] + c20 * b[2]) * inv, (c01 * b[0] + c11 * b[1] + c21 * b[2]) * inv,
+            (c02 * b[0] + c12 * b[1] + c22 * b[2]) * inv, True)
+
+
+@njit(cache=True, parallel=True)
+def tension_acceleration(x, mass, rho, phase, kind, pa, pb, grad, eps, sigma, cells, start, nx, ny, dtag, reach, ktag,
+                         fac_g, inv_h, r2max, kappa, acc):
+    """kappa_i and a_i = sigma kappa_i n_i / rho_i (module docstring) of every particle with
+    |n_i| > eps; a_i is added to acc (N, 3), kappa (N,) is written (0 where |n_i| <= eps)."""
+    kcode = len(ktag) - 1
+    dim = len(dtag)
+    ry, rz = offsets(dim, reach)
+    eps2 = eps * eps
+    for i in prange(x.shape[0]):
+        kappa[i] = 0.0
+        ni2 = grad[i, 0] ** 2 + grad[i, 1] ** 2 + grad[i, 2] ** 2
+        if kind[i] != 0 or ni2 <= eps2:
+            continue
+        inv = 1.0 / ni2**0.5
+        nh = (grad[i, 0] * inv, grad[i, 1] * inv, grad[i, 2] * inv)
+        m = np.zeros((3, 3))  # sum_j V_j grad W (x_j - x_i)^T
+        gn = np.zeros((3, 3))  # row c: sum_j V_j (nh_j - nh_i)_c grad W
+        cell = cells[i]
+        for dz in range(-rz, rz + 1):
+            for dy in range(-ry, ry + 1):
+                j0, j1 = row_range(cell, dy, dz, nx, ny, start, reach)
+                for j in range(j0, j1):
+                    if j == i or kind[j] != 0 or (phase[j] != pa and phase[j] != pb):
+                        continue
+                    nj2 = grad[j, 0] ** 2 + grad[j, 1] ** 2 + grad[j, 2] ** 2
+                    if nj2 <= eps2:
+                        continue
+                    r = (x[i, 0] - x[j, 0], x[i, 1] - x[j, 1] if dim >= 2 else 0.0, x[i, 2] - x[j, 2] if dim >= 3 else 0.0)
+                    rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2]
+                    if rr >= r2max:
+                        continue
+                    w = mass[j] / rho[j] * fac_g * shape_dfq(kcode, rr**0.5 * inv_h)  # V_j grad W = w r
+                    invj = 1.0 / nj2**0.5
+                    for a in range(dim):
+                        for b in range(dim):
+                            m[a, b] -= w * r[a] * r[b]
+                        for c in range(dim):
+                            gn[c, a] += w * r[a] * (grad[j, c] * invj - nh[c])
+        for a in range(dim, 3):
+            m[a, a] = 1.0
+        div = 0.0
+        ok = True
+        for c in range(dim):  # div nh = sum_c (M^-1 g_c)_c, the gradient corrected to first order
+            s0, s1, s2, good = _solve3(m, gn[c])
+            ok = ok and good
+            div += s0 if c == 0 else (s1 if c == 1 else s2)
+        if ok:
+            k = -div
+            kappa[i] = k
+            s = sigma * k / rho[i]
+            acc[i, 0] += s * grad[i, 0]
+            acc[i, 1] += s * grad[i, 1]
+            acc[i, 2] += s * grad[i, 2]
+
+
+def capillary_time_step(rho_min: float, h: float, sigma: float) -> float:
+    """sqrt(rho_min h^3 / (2 pi sigma)) [s] (inf without tension)."""
+    return math.sqrt(rho_min * h**3 / (2.0 * math.pi * sigma)) if sigma > 0 else math.inf
