@@ -63,6 +63,18 @@ class ParticleSet:
         except KeyError:
             raise AttributeError(name) from None
 
+    def __setattr__(self, name, value):
+        """`ps.x = a` (and `ps.x += dr`, which ends in one) replaces the field, never shadows it
+        with an attribute that a later sort would leave behind."""
+        fields = self.__dict__.get("fields")
+        if fields is not None and name in fields:
+            value = np.asarray(value)
+            if value.shape != fields[name].shape:
+                raise ValueError(f"field {name!r}: got shape {value.shape}, the field has {fields[name].shape}")
+            fields[name] = value
+        else:
+            object.__setattr__(self, name, value)
+
     def __len__(self) -> int:
         return self.fields["rho"].shape[0]
 

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .lattice import lattice
 
 
 class Shape:
@@ -24,10 +23,14 @@ class Shape:
 
     def fill(self, dp: float) -> np.ndarray:
         lo, hi = self.bounds()
-        # a lattice aligned with the global one (points at (k + 1/2) dp), covering the bounds
-        lo = np.floor(lo / dp) * dp
-        hi = np.ceil(hi / dp) * dp
-        pts = lattice(lo, hi, dp)
+        # the global lattice (points at (k + 1/2) dp) covering the bounds, from integer k, so two
+        # shapes that meet (a drop and the pool it is cut out of) have the same points to the bit
+        # and a point on the edge is in exactly one of them
+        k0 = np.floor(np.asarray(lo, float) / dp)
+        k1 = np.ceil(np.asarray(hi, float) / dp)
+        axes = [(np.arange(k0[d], k1[d]) + 0.5) * dp for d in range(len(k0))]
+        mesh = np.meshgrid(*axes, indexing="ij")
+        pts = np.stack([m.ravel() for m in mesh], axis=1) if all(len(a) for a in axes) else np.zeros((0, len(k0)))
         return pts[self.contains(pts)] if len(pts) else pts
 
     @property

@@ -134,13 +134,19 @@ def drop_oil(ctx: Context) -> Outcome:
               for f in (first, last)]
     oil = (last["kind"] == 0) & (last["phase"] == 1)
     water = (last["kind"] == 0) & (last["phase"] == 0)
-    surface = float(np.percentile(last["x"][water, 1], 99))
+    # oil under water at the end: below the highest water particle of its column (2 dp wide) by
+    # more than 1.5 dp
+    width = 2 * case.dp
+    cols = np.floor(last["x"][:, 0] / width).astype(int)
+    top = np.full(cols.max() + 2, -np.inf)
+    np.maximum.at(top, cols[water], last["x"][water, 1])
+    under = float(np.mean(last["x"][oil, 1] < top[cols[oil]] - 1.5 * case.dp))
     m0 = [n * p.rho0 * case.dp**case.dim for n, p in zip(counts[0], case.phases)]
     change = max(abs(res.summary[f"mass_{p.name}"] / m - 1.0) for p, m in zip(case.phases, m0))
     metrics = [Metric("mass of each phase, largest relative change over the run", change, 1e-12),
                Metric("escaped particles", res.summary["n_escaped"], 0),
-               Metric("oil's mean height at the end above the pool's surface (99th percentile of water)",
-                      float(last["x"][oil, 1].mean()) - surface, None, unit="m")]
+               Metric("oil under water at the end (below its column's highest water by > 1.5 dp), fraction",
+                      under, None)]
     return Outcome("drop-oil", metrics, [_save(fig, ctx.figure("drop-oil"))], _n(res), wall,
                    f"dp = {case.dp:g} m, t_end = {case.t_end:g} s",
                    "No reference data: conservation checks and a picture. Without surface tension the drop breaks "
