@@ -53,7 +53,6 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from ..boundaries.no_slip import apply_slip, no_slip_velocity
 from ..errors import CaseError
 from ..kernels import get_kernel
 from ..kernels.dispatch import shape_dfq
@@ -293,12 +292,7 @@ class MultiphaseWCSPH(WCSPH):
     def _buffers(self, n: int):
         """WCSPH's rate arrays without its packed rows (this loop reads the particle arrays)."""
         if n != self._n:
-            self.p = np.zeros(n)
-            self.work = np.zeros((n, 6))
-            self.acc = self.work[:, 0:3]
-            self.drho = self.work[:, 3]
-            self.mu_max = self.work[:, 5]
-            self.vw = None
+            self._rate_arrays(n)
             self._n = n
 
     def density_bounds(self, rho0: float) -> tuple[float, float]:
@@ -330,16 +324,8 @@ class MultiphaseWCSPH(WCSPH):
         """Rates of the sorted particle set `ps`: (acc, drho); also sets p and mu_max."""
         self.update_pressure(ps)
         cells, start, nx, ny, dim, reach = cl.args
-        vw = ps.v
         laminar = self.laminar is not None
-        if laminar:
-            if self.vw is None or self.vw.shape[0] != ps.n:
-                self.vw = np.zeros((ps.n, 3))
-            vw = self.vw
-            off = ps.mirror
-            no_slip_velocity(ps.x, ps.v, ps.kind, off, cl.cells_of(ps.x + off), cells, start, nx, ny, (0,) * dim,
-                             reach, self._ktag, 1.0 / self.h, self.radius**2, vw)
-            apply_slip(ps, vw)
+        vw = self.wall_velocities(ps, cl) if laminar else ps.v
         self._largest = multiphase_rates(ps.x, ps.v, ps.rho, ps.mass, self.p, ps.phase, ps.kind, vw, cells, start, nx,
                                          ny, (0,) * dim, reach, self._ktag, self._constants(laminar), self._c0,
                                          self._hyd, self._mu, self.acc, self.drho, self.mu_max)

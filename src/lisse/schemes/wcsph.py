@@ -553,21 +553,36 @@ class WCSPH(Scheme):
         """The no-slip wall velocity (boundaries/no_slip.py) is taken with the laminar viscosity only."""
         return self.laminar is not None and self.laminar.nu > 0.0
 
+    def _rate_arrays(self, n: int) -> None:
+        """Pressures and the rates' arrays for n particles. Both sides' sums of the listed pairs
+        (wcsph_rates_listed), and in the same rows the rates made of them: acc, drho and mu_max
+        are columns of `work` (40 bytes a particle fewer than arrays of their own). Each block
+        stores its particles' rates over their sums only after it has read them (_finish_block)."""
+        self.p = np.zeros(n)
+        self.work = np.zeros((n, 6))
+        self.acc = self.work[:, 0:3]
+        self.drho = self.work[:, 3]
+        self.mu_max = self.work[:, 5]
+        self.vw = None  # the walls' no-slip velocities, made at the first rates that need them
+
     def _buffers(self, n: int):
         if n != self._n:
-            self.p = np.zeros(n)
-            # Both sides' sums of the listed pairs (wcsph_rates_listed), and in the same rows the
-            # rates made of them: acc, drho and mu_max are columns of `work` (40 bytes a particle
-            # fewer than arrays of their own). Each block stores its particles' rates over their
-            # sums only after it has read them (_finish_block).
-            self.work = np.zeros((n, 6))
-            self.acc = self.work[:, 0:3]
-            self.drho = self.work[:, 3]
-            self.mu_max = self.work[:, 5]
+            self._rate_arrays(n)
             self.packed = packed_rows(n, self._packed_dtype, self._columns)
-            self.vw = None  # the walls' no-slip velocities, made at the first rates that need them
             self.spill = np.zeros((0, 0, 6))  # what each block of rows adds beyond its end (wcsph_rates_listed)
             self._n = n
+
+    def wall_velocities(self, ps, cl):
+        """The velocity each particle enters the laminar term with (boundaries/no_slip.py): v for
+        fluid, for walls the no-slip extension of the fluid's (free-slip walls: the fluid's own)."""
+        if self.vw is None or self.vw.shape[0] != ps.n:
+            self.vw = np.zeros((ps.n, 3))
+        cells, start, nx, ny, dim, reach = cl.args
+        off = ps.mirror
+        no_slip_velocity(ps.x, ps.v, ps.kind, off, cl.cells_of(ps.x + off), cells, start, nx, ny, (0,) * dim, reach,
+                         self._ktag, 1.0 / self.h, self.radius**2, self.vw)
+        apply_slip(ps, self.vw)
+        return self.vw
 
     def update_pressure(self, ps) -> None:
         """Pressure and sound speed of every particle from its density (for probes and output)."""
@@ -618,16 +633,7 @@ class WCSPH(Scheme):
                                 self.origin)
         rep, k_rep, inv_hr = self.repulsion(ps)
         prm = self.constants(k_rep, inv_hr)
-        vw = ps.v
-        if prm.nu > 0.0:
-            if self.vw is None:
-                self.vw = np.zeros((ps.n, 3))
-            vw = self.vw
-            off = ps.mirror
-            ref_cells = cl.cells_of(ps.x + off)
-            no_slip_velocity(ps.x, ps.v, ps.kind, off, ref_cells, cells, start, nx, ny, (0,) * dim, reach, self._ktag,
-                             inv_h, r2max, vw)
-            apply_slip(ps, vw)
+        vw = self.wall_velocities(ps, cl) if prm.nu > 0.0 else ps.v
         continuity = not isinstance(self.density, Summation)
         dtag = (0,) * dim
         if cl.pairs is not None:  # a Verlet list kept by the System (neighbours/verlet_list.py)

@@ -211,8 +211,8 @@ def static_drop(ctx: Context) -> Outcome:
 
 
 def oscillating_drop(ctx: Context) -> Outcome:
-    """The built-in oscillating-drop case: the period of its mode-2 oscillation (from the zero
-    crossings of the drop's second moment <x^2> - <y^2>) against the linear theory (target 5 %),
+    """The built-in oscillating-drop case: the period of its mode-2 oscillation (a damped cosine
+    fitted to the drop's second moment <x^2> - <y^2>) against the linear theory (target 5 %),
     at dp = 0.01 m; the quick run (dp = 0.02 m, 4 s) is reported."""
     kw = dict(dp=0.02, t_end=4.0, frames=80) if ctx.quick else {}
     res, run, wall = ctx.simulate("oscillating-drop", **kw)
@@ -231,29 +231,43 @@ def oscillating_drop(ctx: Context) -> Outcome:
     R = float(np.sqrt(area / np.pi))
     n = 2
     period_th = 2 * np.pi / np.sqrt((n**3 - n) * sigma / ((rho_in + rho_out) * R**3))
-    z = np.flatnonzero(np.sign(ms[:-1]) != np.sign(ms[1:]))
-    tz = ts[z] - ms[z] * (ts[z + 1] - ts[z]) / (ms[z + 1] - ms[z])
-    period = float(2 * np.mean(np.diff(tz))) if len(tz) >= 2 else float("nan")
+    omega, gamma = fit_damped_cosine(ts, ms, 2 * np.pi / period_th)
+    period = 2 * np.pi / omega
+    gamma_th = 2 * n * (n - 1) * case.nu / R**2  # the viscous decay of a 2D mode (weak damping)
     plt = figure_module()
     fig, ax = plt.subplots(figsize=(7, 3.5))
     ax.plot(ts, ms * 1e3, "o-", ms=2, label=f"lisse, dp = {case.dp:g} m: T = {period:.3f} s")
-    ax.plot(ts, ms[0] * 1e3 * np.cos(2 * np.pi * ts / period_th), "k--", lw=1,
-            label=f"linear theory, T = {period_th:.3f} s (undamped)")
+    ax.plot(ts, ms[0] * 1e3 * np.exp(-gamma_th * ts) * np.cos(2 * np.pi * ts / period_th), "k--", lw=1,
+            label=f"linear theory, T = {period_th:.3f} s, decay {gamma_th:.3g} 1/s")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("<x^2> - <y^2> of the drop [1e-3 m^2]")
     ax.legend(fontsize=8)
     ax.set_title(f"oscillating drop, mode 2, R = {R:.3g} m, sigma = {sigma:g} N/m")
     metrics = [Metric("mode-2 period vs the linear theory", abs(period / period_th - 1) * 100,
                       None if ctx.quick else 5.0, unit="%"),
-               Metric("amplitude after the last measured period / at the start",
-                      float(np.abs(ms[ts >= ts[-1] - period / 2]).max() / abs(ms[0])) if np.isfinite(period) else
-                      float("nan"), None),
+               Metric("decay rate / the viscous one, 2 n (n - 1) nu / R^2", gamma / gamma_th, None),
                Metric("escaped particles", res.summary["n_escaped"], 0)]
     return Outcome("oscillating-drop", metrics, [_save(fig, ctx.figure("oscillating-drop"))], _n(res), wall,
                    f"dp = {case.dp:g} m, t_end = {case.t_end:g} s",
-                   f"period {period:.4g} s against {period_th:.4g} (zero crossings at "
-                   + ", ".join(f"{t:.3f}" for t in tz) + " s); the box's walls, 1.5 R from the drop, and the "
-                   "10 % amplitude lengthen the period by about 1 % each (estimates, not corrected).")
+                   f"period {period:.4g} s against {period_th:.4g}, decay {gamma:.3g} 1/s against {gamma_th:.3g} "
+                   "(a e^(-g t) cos(w t + phi) + c fitted to the record); the box's walls, 1.5 R from the drop, and "
+                   "the 10 % amplitude lengthen the period by about 1 % each (estimates, not corrected). The period "
+                   "depends on the background pressure (docs/results.md).")
+
+
+def fit_damped_cosine(t: np.ndarray, m: np.ndarray, omega0: float) -> tuple[float, float]:
+    """(omega [1/s], gamma [1/s]) of m = e^(-gamma t) (a cos(omega t) + b sin(omega t)) + c fitted
+    by least squares, omega searched over [0.5, 1.5] omega0 and gamma over [0, omega0 / 2]."""
+    best = (np.inf, omega0, 0.0)
+    for w in np.linspace(0.5 * omega0, 1.5 * omega0, 201):
+        for g in np.linspace(0.0, 0.5 * omega0, 51):
+            e = np.exp(-g * t)
+            basis = np.stack([e * np.cos(w * t), e * np.sin(w * t), np.ones_like(t)], axis=1)
+            c = np.linalg.lstsq(basis, m, rcond=None)[0]
+            r = float(np.sum((basis @ c - m) ** 2))
+            if r < best[0]:
+                best = (r, float(w), float(g))
+    return best[1], best[2]
 
 
 CASES = {"rayleigh-taylor": rayleigh_taylor, "drop-oil": drop_oil, "static-drop": static_drop,
