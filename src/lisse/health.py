@@ -11,12 +11,14 @@ from numba import njit, prange
 
 
 @njit(cache=True, parallel=True)
-def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out, lo, hi, dim):
+def _bad_flags(x, v, rho, kind, group, rho_lo, rho_hi, out, lo, hi, dim):
     """Flag each particle's first fault into out (0: sound); return how many are flagged and,
     in the same pass, how many fluid particles lie outside the box [lo, hi] (the domain; an
-    empty box, hi < lo, counts none)."""
+    empty box, hi < lo, counts none). A fluid particle's density bounds are rho_lo[g],
+    rho_hi[g] with g = group[i] (its phase), or g = 0 for all where group has one entry."""
     n = 0
     n_out = 0
+    one = group.shape[0] != x.shape[0]
     for i in prange(x.shape[0]):
         f = 0
         for d in range(3):
@@ -27,8 +29,10 @@ def _bad_flags(x, v, rho, kind, rho_lo, rho_hi, out, lo, hi, dim):
         if f == 0:
             if not np.isfinite(rho[i]):
                 f = 3
-            elif kind[i] == 0 and (rho[i] < rho_lo or rho[i] > rho_hi):
-                f = 4
+            elif kind[i] == 0:
+                g = 0 if one else group[i]
+                if rho[i] < rho_lo[g] or rho[i] > rho_hi[g]:
+                    f = 4
         out[i] = f
         n += f != 0
         o = 0
@@ -42,14 +46,23 @@ _NO_BOX = (np.zeros(3), np.full(3, -1.0))
 
 
 CAUSES = {1: "non-finite position", 2: "non-finite velocity", 3: "non-finite density",
-          4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid)"}
+          4: "fluid density outside the sound range ([0.5, 2] rho0 for a liquid, rho0 of its phase)"}
 
 
-def scan(ps, bounds: tuple[float, float], flags: np.ndarray, box=None) -> tuple[int, int]:
+_ONE_GROUP = np.zeros(1, dtype=np.int8)
+
+
+def scan(ps, bounds, flags: np.ndarray, box=None) -> tuple[int, int]:
     """One pass over the particles: (particles flagged into flags, fluid particles outside the
-    box (lo, hi); 0 without a box)."""
+    box (lo, hi); 0 without a box). bounds: the fluid densities allowed, (lo, hi) [kg/m^3], or
+    two arrays indexed by the particle field `phase` (one pair per phase)."""
     b_lo, b_hi = box if box is not None else _NO_BOX
-    n_bad, n_out = _bad_flags(ps.x, ps.v, ps.rho, ps.kind, bounds[0], bounds[1], flags, b_lo, b_hi,
+    r_lo, r_hi = bounds
+    if np.ndim(r_lo) == 0:
+        group, r_lo, r_hi = _ONE_GROUP, np.array([r_lo], float), np.array([r_hi], float)
+    else:
+        group, r_lo, r_hi = ps.phase, np.asarray(r_lo, float), np.asarray(r_hi, float)
+    n_bad, n_out = _bad_flags(ps.x, ps.v, ps.rho, ps.kind, group, r_lo, r_hi, flags, b_lo, b_hi,
                               ps.dim if box is not None else 0)
     return int(n_bad), int(n_out)
 

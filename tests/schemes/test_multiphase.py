@@ -147,3 +147,22 @@ def test_a_drop_of_the_lighter_phase_rises(tmp_path):
     y0 = 0.2
     assert ps.x[oil, 1].mean() > y0 + 0.01
     assert ps.v[oil, 1].mean() > 0.05
+
+
+def test_the_health_check_bounds_each_phase_by_its_own_rho0():
+    """[0.5, 2] rho0 of each particle's phase: oil at 1200 kg/m^3 (water's range) and water at
+    400 kg/m^3 (oil's) are both unsound."""
+    from lisse import health
+
+    sim = Simulation(_layers())
+    sy = sim.system
+    ps = sy.particles
+    bounds = sy.density_bounds()
+    flags = np.zeros(ps.n, dtype=np.int8)
+    assert health.scan(ps, bounds, flags)[0] == 0
+    oil = np.flatnonzero((ps.kind == 0) & (ps.phase == 1))[0]
+    water = np.flatnonzero((ps.kind == 0) & (ps.phase == 0))[0]
+    ps.rho[oil] = 1200.0
+    ps.rho[water] = 400.0
+    assert health.scan(ps, bounds, flags)[0] == 2
+    assert flags[oil] == 4 and flags[water] == 4

@@ -19,7 +19,8 @@ meets it:
 - `radius` [m]: the kernel support, the reach of the neighbour search.
 - `spacing(dp, rho)`, `initial_density(p, rho_block)`, `init_fields(ps, pressure)`: how a
   block of density rho [kg/m^3] at gauge pressure p [Pa] is filled, and the fields of its own.
-- `density_bounds(rho0)`: the fluid densities a sound run stays within (the health check).
+- `density_bounds(rho0)`: the fluid densities a sound run stays within (the health check):
+  (lo, hi) [kg/m^3], or two arrays, one pair per phase (indexed by the particle field `phase`).
 - `reads`, `writes`: the fields its evaluation reads besides x, and those it recomputes
   (summation density, h); `scalars`: fields integrated besides x, v, rho, with their rates
   in `scalar_rates` after each evaluation; `kept_fields()`: per-particle results of an

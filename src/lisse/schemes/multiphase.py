@@ -39,8 +39,7 @@ curvature and the force added to acc), and the capillary time-step limit.
 
 Not built yet: the Verlet list (the loop runs over cell rows, each particle summing its own
 pairs, so the particles are sorted at every evaluation), single precision, ghost, repulsive and
-mirror walls, rigid bodies, health bounds per phase (the check allows half the lightest rho0 to
-twice the densest), several tension pairs.
+mirror walls, rigid bodies, several tension pairs.
 
 Units: SI (rho [kg/m^3], p [Pa], mu [Pa s], accelerations [m/s^2]).
 """
@@ -295,9 +294,9 @@ class MultiphaseWCSPH(WCSPH):
             self._rate_arrays(n)
             self._n = n
 
-    def density_bounds(self, rho0: float) -> tuple[float, float]:
-        """Half the lightest phase's rho0 to twice the densest's."""
-        return 0.5 * float(self.phases.rho0.min()), 2.0 * float(self.phases.rho0.max())
+    def density_bounds(self, rho0: float) -> tuple[np.ndarray, np.ndarray]:
+        """Per phase (the health check indexes them by the particle field `phase`): [0.5, 2] rho0_k."""
+        return 0.5 * self.phases.rho0, 2.0 * self.phases.rho0
 
     def setup(self, system, integrator) -> None:
         super().setup(system, integrator)
