@@ -166,3 +166,22 @@ def test_the_health_check_bounds_each_phase_by_its_own_rho0():
     ps.rho[water] = 400.0
     assert health.scan(ps, bounds, flags)[0] == 2
     assert flags[oil] == 4 and flags[water] == 4
+
+
+def test_periodic_layers_carry_their_phase_into_the_images():
+    """Two layers periodic along x on a floor: the images take their particles' phase, so the
+    layers stay still (largest speed below 0.5 % of c0) with the floor pressure of both."""
+    case = lisse.Case(name="periodic-layers", dim=2, dp=0.04, t_end=0.3, scheme="multiphase", c0=40.0,
+                      phases=(WATER, OIL), periodic=("x",), domain=Box((0.0, -0.2), (0.48, 1.0)),
+                      fluids=(lisse.FluidBlock(Box((0.0, 0.0), (0.48, 0.4)), phase="water"),
+                              lisse.FluidBlock(Box((0.0, 0.4), (0.48, 0.8)), phase="oil")),
+                      walls=(lisse.Wall(Box((0.0, -0.12), (0.48, 0.0))),),
+                      probes=(lisse.probes.WallPressure("floor", (0.24, 0.0), (0.0, 1.0)),), frames=2)
+    res = Simulation(case).run(progress=False)
+    ps = res.system.particles
+    fluid = ps.kind == 0
+    assert res.summary["n_escaped"] == 0
+    assert np.abs(ps.v[fluid]).max() < 0.005 * 40.0
+    assert np.mean(res.probes["floor"][-10:]) == pytest.approx(9.81 * (1000.0 * 0.4 + 500.0 * 0.4), rel=0.03)
+    y = ps.x[:, 1]
+    assert y[fluid & (ps.phase == 0)].max() < y[fluid & (ps.phase == 1)].min()
