@@ -185,3 +185,23 @@ def test_periodic_layers_carry_their_phase_into_the_images():
     assert np.mean(res.probes["floor"][-10:]) == pytest.approx(9.81 * (1000.0 * 0.4 + 500.0 * 0.4), rel=0.03)
     y = ps.x[:, 1]
     assert y[fluid & (ps.phase == 0)].max() < y[fluid & (ps.phase == 1)].min()
+
+
+def test_air_over_water_in_a_closed_tank_holds():
+    """A density ratio of 833: air (1.2 kg/m^3, gamma 1.4, c0 400 m/s) over water in a tank with
+    a lid and a background pressure of 1000 Pa stays layered and still (water below 1 % of its
+    c0, air below 1 % of its own) with the floor pressure of both layers within 2 %."""
+    case = _layers(dp=0.04, t_end=0.3, background_pressure=1000.0,
+                   phases=(WATER, Phase("oil", 1.2, c0=400.0, gamma=1.4)),
+                   walls=(lisse.Wall(Tank((0.0, 0.0), (0.5, 0.8))), lisse.Wall(Box((-0.12, 0.8), (0.62, 0.92)))),
+                   probes=(lisse.probes.WallPressure("floor", (0.25, 0.0), (0.0, 1.0)),))
+    res = Simulation(case).run(progress=False)
+    ps = res.system.particles
+    fluid = ps.kind == 0
+    water, air = fluid & (ps.phase == 0), fluid & (ps.phase == 1)
+    assert res.summary["n_escaped"] == 0
+    assert np.abs(ps.v[water]).max() < 0.01 * 40.0
+    assert np.abs(ps.v[air]).max() < 0.01 * 400.0
+    floor = np.mean(res.probes["floor"][-10:]) - 1000.0
+    assert floor == pytest.approx(9.81 * (1000.0 * 0.4 + 1.2 * 0.4), rel=0.02)
+    assert ps.x[water, 1].max() < ps.x[air, 1].min()
