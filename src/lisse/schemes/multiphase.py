@@ -396,12 +396,9 @@ class MultiphaseWCSPH(WCSPH):
         return case.cfl * min(h / c_max, math.sqrt(h / case.g_norm) if case.g_norm > 0 else math.inf)
 
     def time_step_limits(self) -> tuple[float, float]:
-        """(dt_cv, dt_f) as WCSPH's, with the fastest phase's speed of sound; dt_f also at most the
-        capillary limit where there is surface tension."""
-        h = self.h
-        mu, a2 = self._largest
-        dt_cv = h / (float(self._c0.max()) + mu)
-        dt_f = (h / a2**0.5) ** 0.5 if a2 > 0 else np.inf
+        """(dt_cv, dt_f) as WCSPH's (its eos carries the fastest phase's speed of sound, from_case);
+        dt_f also at most the capillary limit where there is surface tension."""
+        dt_cv, dt_f = super().time_step_limits()
         if self._tension is not None:  # capillary waves (physics/surface_tension.py)
-            dt_f = min(dt_f, capillary_time_step(float(self.phases.rho0.min()), h, self._tension[2]))
+            dt_f = min(dt_f, capillary_time_step(float(self.phases.rho0.min()), self.h, self._tension[2]))
         return dt_cv, dt_f
