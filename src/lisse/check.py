@@ -116,7 +116,7 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     r.numbers.update(dt=dt, steps=steps)
     r.lines.append(f"time step about {dt:.3g} s -> about {steps} steps for t_end = {case.t_end:g} s")
     if time_it and ps.n:
-        us = _time_steps(system) if system.scheme.integrator is not None else None
+        us = _time_steps(system) if system.scheme.set_up else None
         if us is None:  # a system without its time stepping set up (no Simulation): the rates alone
             system.scheme.rates(ps, system.cell_list)  # compile / load from cache
             k = max(1, min(20, int(2e6 / ps.n)))

@@ -1,8 +1,8 @@
-"""The incompressible scheme's building blocks (schemes/dfsph.py, not registered yet: each test
-registers it for itself): rest density of the starting lattice, the pressure force as the
-adjoint of the density's rate (no work on a divergence-free flow), the solve's matrix symmetric
-and positive, the density prediction of second order, one solve to its tolerance on a still
-column, a coarse dam break against Martin & Moyce, and an exact resume."""
+"""The incompressible scheme (schemes/dfsph.py): rest density of the starting lattice, the
+pressure force as the adjoint of the density's rate (no work on a divergence-free flow), the
+solve's matrix symmetric and positive with the wall particles' rows, the density prediction of
+second order, one solve to its tolerance on a still column, still water in balance, a coarse dam
+break against Martin & Moyce, and an exact resume."""
 import numpy as np
 import pytest
 
@@ -14,9 +14,8 @@ from lisse.validate.reference import dam_break_front_error
 
 @pytest.fixture
 def dfsph():
-    SCHEMES["dfsph"] = DFSPH
-    yield DFSPH
-    del SCHEMES["dfsph"]
+    assert SCHEMES["dfsph"] is DFSPH
+    return DFSPH
 
 
 def _prepared(name="hydrostatic", **kw):
@@ -61,39 +60,48 @@ def test_the_starting_lattice_is_at_rest_density(dfsph):
 
 
 def test_the_pressure_force_does_no_work_on_a_divergence_free_flow(dfsph):
-    """sum_i m v_i . a^p_i = -m sum_i kappa_i D_i(v) for any v and kappa (walls at rest): the
-    pressure force is the adjoint of the density's rate, walls included."""
+    """sum_i m v_i . a^p_i = -m sum_i kappa_i D_i(v) for any v and kappa, the sum on the right over
+    fluid and wall particles (walls at rest): the pressure force is the adjoint of the density's
+    rate, the wall particles' stiffnesses included."""
     sim = _prepared(dp=0.05)
     ps, acc, rate = _operators(sim)
     fluid = ps.kind == 0
     rng = np.random.default_rng(1)
     v = np.zeros((ps.n, 3))
     v[fluid, :2] = rng.normal(size=(fluid.sum(), 2))
-    k = np.where(fluid, rng.normal(size=ps.n), 0.0)
+    k = rng.normal(size=ps.n)
     m = ps.mass[fluid][0]
     work = float(np.sum(ps.mass[fluid, None] * v[fluid] * acc(k)[fluid]))
     assert work == pytest.approx(-m * float(k @ rate(v)), rel=1e-10)
 
 
 def test_the_solve_matrix_is_symmetric_and_positive(dfsph):
+    """A = -D a^p over the unknowns: the fluid particles and the wall particles beside the water
+    (the first layer: the tank's floor and sides below the surface, not the deeper layers nor
+    the dry wall above)."""
     sim = _prepared(dp=0.05)
     ps, acc, rate = _operators(sim)
     fluid = ps.kind == 0
+    free = sim.scheme.free
+    walls = free & ~fluid
+    first = (np.abs(ps.x[:, 1] + 0.025) < 1e-9) | (np.abs(ps.x[:, 0] + 0.025) < 1e-9) | (np.abs(ps.x[:, 0] - 1.025) < 1e-9)
+    assert walls.any() and np.all(first[walls]) and np.all(ps.x[walls, 1] < 1.0)
 
     def A(k):
-        return np.where(fluid, -rate(acc(k)), 0.0)
+        return np.where(free, -rate(acc(np.where(free, k, 0.0))), 0.0)
 
     rng = np.random.default_rng(2)
-    u, w = (np.where(fluid, rng.normal(size=ps.n), 0.0) for _ in range(2))
+    u, w = (np.where(free, rng.normal(size=ps.n), 0.0) for _ in range(2))
     assert u @ A(w) == pytest.approx(w @ A(u), rel=1e-10)
     for _ in range(5):
-        u = np.where(fluid, rng.normal(size=ps.n), 0.0)
+        u = np.where(free, rng.normal(size=ps.n), 0.0)
         assert u @ A(u) > 0
     # the factor alpha is the inverse of A's diagonal (a particle's own stiffness on its own compression)
-    i = int(np.flatnonzero(fluid & (np.abs(ps.x[:, 0] - 0.5) < 0.03) & (np.abs(ps.x[:, 1] - 0.5) < 0.03))[0])
-    e = np.zeros(ps.n)
-    e[i] = 1.0
-    assert A(e)[i] == pytest.approx(1.0 / sim.scheme.alpha[i], rel=1e-10)
+    mid = fluid & (np.abs(ps.x[:, 0] - 0.5) < 0.03) & (np.abs(ps.x[:, 1] - 0.5) < 0.03)
+    for i in (int(np.flatnonzero(mid)[0]), int(np.flatnonzero(walls)[0])):
+        e = np.zeros(ps.n)
+        e[i] = 1.0
+        assert A(e)[i] == pytest.approx(1.0 / sim.scheme.alpha[i], rel=1e-10)
 
 
 def test_the_density_prediction_is_of_second_order(dfsph):
@@ -135,6 +143,29 @@ def test_one_solve_reaches_its_tolerance_on_a_still_column(dfsph):
     assert converged and err <= sc.density_error and it < 2000
     predicted = sc.rho_hat + dt * rate(ps.v) - 1.0
     assert predicted[sc.free].max() < 10 * sc.density_error
+
+
+def test_still_water_stays_in_balance(dfsph, tmp_path):
+    """The hydrostatic tank at dp = 0.05 m (400 fluid particles), 3 s: the floor gauge within
+    0.5 % of rho0 g H over [2, 3] s and its standard deviation there below 2 % (the noise the
+    default density tolerance of 0.01 % leaves: 1.1 % here, 0.7 % at the case's dp = 1/41 m; 9.3 %
+    before the wall particles had stiffnesses of their own), the water at rest, every solve
+    converged, and at least 20 x fewer steps than WCSPH's acoustic step would take."""
+    case = lisse.builtin_case("hydrostatic", scheme="dfsph", dp=0.05, t_end=3.0, frames=1)
+    res = lisse.Simulation(case).run(tmp_path / "run")
+    run = lisse.load_run(tmp_path / "run")
+    t, p = run.probes["t"], run.probes["bottom"]
+    late = t >= 2.0
+    rgh = case.rho0 * 9.81 * 1.0
+    assert abs(p[late].mean() / rgh - 1) < 0.005
+    assert p[late].std() / rgh < 0.02
+    ps = res.system.particles
+    assert np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max() < 0.02 * np.sqrt(9.81 * 1.0)
+    s = res.summary
+    assert s["density_unconverged_steps"] == 0 and s["divergence_unconverged_steps"] == 0
+    assert s["n_escaped"] == 0 and s["n_wall_crossings"] == 0
+    acoustic = case.t_end / (case.cfl * case.h / lisse.builtin_case("hydrostatic", dp=0.05).sound_speed)
+    assert s["steps"] < acoustic / 20
 
 
 def test_a_coarse_dam_break_follows_martin_and_moyce(dfsph, tmp_path):

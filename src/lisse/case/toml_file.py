@@ -255,7 +255,7 @@ def _motion(where: str, t, dim: int):
     from ..boundaries.motion import MOTIONS
 
     kind = t.get("kind") if isinstance(t, dict) else None
-    if kind not in MOTIONS:
+    if not isinstance(kind, str) or kind not in MOTIONS:
         raise CaseError(f"{where}.kind: got {kind!r}; allowed: {', '.join(MOTIONS)}")
     spec = _MOTION_KEYS[kind]
     _table(where, t, set(spec) | {"kind"})

@@ -63,6 +63,7 @@ class Scheme:
     couples_bodies = False  # it gives the force of the fluid on a rigid body's particles (body_forces)
     needs_mirror = False  # its rates read each wall particle's mirror offset (field "mirror": no-slip walls)
     integrator = None  # an explicit scheme's integrator, given by `setup`
+    set_up = False  # whether `setup` has run (a System built without a Simulation has no time stepping)
 
     # -- the case ---------------------------------------------------------------------------
     @classmethod
@@ -97,6 +98,7 @@ class Scheme:
     # -- the step ---------------------------------------------------------------------------
     def setup(self, system, integrator) -> None:
         self.integrator = integrator
+        self.set_up = True
         if integrator is not None:
             integrator.setup(system)
 

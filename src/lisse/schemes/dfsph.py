@@ -1,67 +1,75 @@
 """Divergence-free SPH (DFSPH): an incompressible liquid whose time step is set by the flow's
 speed, not by a speed of sound (Bender & Koschier 2017, "Divergence-free SPH for incompressible
 and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one making the
-velocities divergence-free, one removing the density error they would cause.
+velocities divergence-free, one removing the density error they would cause. `scheme = "dfsph"`.
 
-Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
-its own runs). Measured on the shared 2-core host, beside other runs:
-- dam break at dp = 0.03 m, 1.5 s: 956 steps against WCSPH's 15,233 (16x fewer), front RMS vs
-  Martin & Moyce 7.5 % (WCSPH 9.6 %), 0 escapes, 0 wall crossings, but 21 conjugate-gradient
-  iterations a step: 46.5 us a particle-step against 2.7, so no faster than WCSPH (148 s / 136 s).
-- hydrostatic tank, 10 s: 1,000 steps against about 85,000, floor pressure 1.014 rho0 g H with a
-  standard deviation over [9, 10] s of 9.3 % (WCSPH: within 0.5 %), 0.2 m/s of residual
-  velocity; at density_error = 1e-5 the deviation is 2.5 % (80 iterations a step).
-- one density solve on a still column kicked by gravity for a step (dp = 0.05 m) converges, but
-  leaves kappa between -7.9 and 26 m^2/s^2 (the two-sided target in the bulk pulls as well as
-  pushes) and the floor row still moving down at 0.04-0.086 m/s of the kick's 0.098, alternating
-  particle by particle: a checkerboard mode that changes no density (tests/schemes/test_dfsph.py
-  asserts what holds).
-It needs, before it is registered: no tension and no checkerboard in a still column, a quieter
-still tank (the floor pressure's noise follows the
-solves' tolerance), fewer and cheaper iterations (a per-step list of the pairs' V_j grad W_ij
-instead of the cell rows in every iteration; a multigrid or deflation of A's smoothest mode),
-and the case options (density_error, divergence_error, min_iterations, max_iterations).
+What it does and costs (docs/results.md, "Incompressible SPH"): still water in balance (the
+hydrostatic tank's floor gauge within 0.2 % of rho0 g H at t = 10 s, with 0.7 % of noise at the
+default tolerance), the dam break's front as WCSPH's, 15-100 x fewer steps than WCSPH; but each
+step takes 10-20 solver iterations of two neighbour passes each, so in 2D it is no faster
+than WCSPH.
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
 starting lattice (lattice_sum: 1.0051 for the Wendland C2 kernel at h = 1.5 dp in 2D), so the
 starting lattice is at rest density exactly (with S = 1, still water starts 0.5 % compressed
-everywhere, which the walls do not let the solver undo). The walls are the dynamic treatment's
-layers of particles on the fluid's lattice: boundary particles of Akinci et al. (2012) whose
-volume is known. (Akinci's V_b = 1 / sum_k W_bk over wall particles, made for one irregular
-layer, gives the layer next to the fluid 1.5-1.8 dp^2 in 2D: still water started at 1.10 rho0
-beside the walls.) With grad W_ij = grad_i W(x_i - x_j) [1/m^(d+1)], the pressure acceleration is
+everywhere, which the walls do not let the density solver undo). The walls are the dynamic
+treatment's layers of particles on the fluid's lattice, of known volume. (Akinci et al.'s
+V_b = 1 / sum_k W_bk over wall particles, made for one irregular layer, gives the layer next to
+the fluid 1.5-1.8 dp^2 in 2D: still water started at 1.10 rho0 beside the walls.)
 
-  a^p_i = -sum_{j fluid} V_j (kappa_i + kappa_j) grad W_ij - sum_{b wall} V_b kappa_i grad W_ib     (1)
+The wall particles beside the water are unknowns of the solves as the fluid's are: each has a
+stiffness kappa_b and its density is held as a fluid particle's is, only it does not move (the
+pressure boundaries of Band et al. 2018, "Pressure boundaries for implicit incompressible SPH",
+ACM TOG 37(2):14). With grad W_ij = grad_i W(x_i - x_j) [1/m^(d+1)], the pressure acceleration
+of a fluid particle is
 
-(kappa [m^2/s^2] = p rho0 / rho^2; the wall term is Akinci et al. 2012, eq. 10). It is the
-adjoint of the density's rate D_i(v) = sum_j V_j (v_i - v_j) . grad W_ij (walls with their own
-velocity): sum_i m_i v_i . a^p_i = -m sum_i kappa_i D_i(v), so the pressure does no work on a
-divergence-free flow. (A wall term with 2 kappa_i, the pressure mirrored as a fluid neighbour's,
-breaks this and fed still water about 0.2 m/s of noise.) Its price: the fluid beside a wall
-carries twice the pressure of the wall's load within one support (the wall pressure probes read
-the load, and so rho0 g H; the particles' own pressure there reads up to 2 rho0 g H).
+  a^p_i = -sum_j V_j (kappa_i + kappa_j) grad W_ij   (j: fluid and wall particles)         (1)
+
+(kappa [m^2/s^2] = p rho0 / rho^2). It is the adjoint of the density's rate
+D_i(v) = sum_j V_j (v_i - v_j) . grad W_ij (walls with their own velocity), taken for every
+unknown, fluid or wall: sum_{i fluid} m_i v_i . a^p_i = -m sum_i kappa_i D_i(v), so the pressure
+does no work on a divergence-free flow and the solve's matrix is symmetric. The unknown walls are
+the wall particles whose support is full (rho^ >= 0.995: the layer under the water, not the dry
+wall above it) and whose fluid neighbours weigh at least WALL_COUPLING of a bulk particle's in
+sum |V_j grad W_ij|^2 (the first layer, not the deeper ones, whose few distant fluid neighbours
+made the solve's matrix ill-conditioned: kappa_b of 10^4 m^2/s^2, a blow-up in the first step).
+Every other wall particle has kappa = 0. Why: Akinci et al.'s (2012) wall term, sum_b V_b
+kappa_i grad W_ib, adjoint too but with no wall unknown, cannot hold a uniform pressure beside a
+wall (the hydrostatic kappa pushed the first two rows into the floor at 160 and 22 m/s^2), so
+the fluid beside every wall carried twice its pressure, the floor gauge read 1.014 rho0 g H with
+9.3 % of noise and still water moved at 0.2 m/s. The pressure mirrored onto the wall (2 kappa_i,
+not adjoint; relaxed projected Jacobi iterations as IISPH's, with or without the hydrostatic
+difference between the wall particle and i) took 180-230 iterations a step and left 0.4-1.5 m/s
+in still water; a wall stiffness extrapolated from the last step's fluid (Adami et al. 2012)
+fed back on the solve and blew up within a second. With wall unknowns: 1.002 rho0 g H, 0.7 %.
 
 Each solve finds kappa with A kappa = b, A kappa = -dt^2 D(a^p(kappa)) (symmetric, positive
-definite where the free surface holds kappa = 0), by conjugate gradients preconditioned with
+definite where the free surface holds kappa = 0), by the conjugate residual method (it lowers
+the residual at every iteration; conjugate gradients, which lower the error's energy norm
+instead, raised the residual from a good warm start and took 44 iterations a step where this
+takes 17, 28 of 253 steps of the still tank unconverged at 100 against none) preconditioned with
 the diagonal dt^2 / alpha_i of A,
 
-  alpha_i = 1 / (|sum_j V_j grad W_ij + sum_b V_b grad W_ib|^2 + sum_{j fluid} |V_j grad W_ij|^2)  [m^2]
+  alpha_i = 1 / (|sum_j V_j grad W_ij|^2 + sum_{j fluid} |V_j grad W_ij|^2)  [m^2]
 
-(the DFSPH factor, Bender & Koschier 2017 eq. 9), then v += dt a^p(kappa). The density solve's
-b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v* would leave after the step),
-the divergence solve's b_i = dt D_i(v); both stop when the mean |b - A kappa| over the fluid is
-below their tolerance (density_error, divergence_error: fractions of rho0). At the free surface
-a one-sided target, as the papers clamp: particles of the surface itself (rho^ < 0.9 or fewer
+for a fluid particle (the DFSPH factor, Bender & Koschier 2017 eq. 9), 1 / sum_{j fluid}
+|V_j grad W_ij|^2 for a wall particle (it does not move itself); then v += dt a^p(kappa). The
+density solve's b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v* would leave
+after the step), the divergence solve's b_i = dt D_i(v); both stop when the mean |b - A kappa|
+over the fluid's count is below their tolerance (density_error, divergence_error: fractions of
+rho0), after min_iterations (the density solve) and before max_iterations. At the free surface a
+one-sided target, as the papers clamp: particles of the surface itself (rho^ < 0.9 or fewer
 than 60 % of a bulk particle's neighbours) are held at kappa = 0; where a particle's support is
 cut by the surface (h |sum_j V_j grad W_ij| > 0.05 or rho^ < 0.995) only compression is
 corrected (b = max(b, 0)), so splashes are not pulled back. Elsewhere the target is two-sided.
-(Jacobi iterations as in the papers, with the one-sided target everywhere, did not hold still
-water: the relaxed ones took 100 iterations a step in a 41-particle-deep tank, the unrelaxed
-ones diverge with this kernel's 28 neighbours a particle.) The density solve starts from the
-last step's kappa, its negative part removed: conjugate gradients leave the smoothest mode of A
-(a nearly constant kappa) least converged, and started from its own result each step that error
-grew into -700 m^2/s^2 of tension in the dam break. The divergence solve starts from 0.
+(Jacobi iterations as in the papers, with the one-sided target everywhere and Akinci's walls,
+did not hold still water: the relaxed ones took 100 iterations a step in a 41-particle-deep
+tank, the unrelaxed ones diverge with this kernel's 28 neighbours a particle.) The density solve
+starts from the last step's kappa, its negative part removed (started from its own result each
+step, the least converged smooth mode of A grew into -700 m^2/s^2 of tension in the dam break),
+at t = 0 from the hydrostatic column of the blocks that start hydrostatic; the divergence solve
+starts from 0.
 
 One step (SPlisHSPlasH's order, one neighbour search a step): sort, densities and alpha at
 x^n; the divergence solve on v^n; the explicit forces a^n (gravity, Monaghan's artificial
@@ -69,8 +77,9 @@ viscosity with the case's alpha and c0 as its dissipation scale, the laminar ter
 al. 1997 with nu); dt from the flow speed; v* = v^n + dt a^n; the density solve on v*;
 x^{n+1} = x^n + dt v^{n+1} (symplectic Euler). The pressure reported is
 p_i = rho0 rho^_i^2 (kappa_i + kappa_v_i), both solves' stiffnesses (checkpointed as particle
-fields, so a resumed run is the same run). Wall particles do not move by the flow; moving
-walls follow their motion.
+fields, so a resumed run is the same run); a wall particle's is rho0 (kappa_b + kappa_v_b). Wall
+particles do not move by the flow; moving walls follow their motion. The wall pressure gauges
+read the load: the force of eq. (1)'s wall terms on the wall particles.
 
 Time step: dt = min(cfl h / max|v|, cfl sqrt(h / max|a|), 0.125 h^2 / nu_eff) with
 nu_eff = max(nu, alpha c0 h / (2 (d + 2))) (the artificial viscosity's kinematic viscosity).
@@ -90,7 +99,7 @@ from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
-from .base import Scheme
+from .base import Scheme, register_scheme
 from .wcsph import _vec3
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
@@ -98,6 +107,7 @@ BULK_FRACTION = 0.6  # a free-surface particle has fewer neighbours than this x 
 SURFACE_DENSITY = 0.9  # particles below it are the free surface (kappa = 0)
 FULL_DENSITY = 0.995  # with GAP: a particle whose support is complete (the solves correct it both ways)
 GAP = 0.05  # h |sum_j V_j grad W_ij| above which a particle's support is cut by a free surface
+WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours' sum |V_j grad W|^2 reaches this x a bulk one's
 
 
 @njit(inline="always")
@@ -105,7 +115,7 @@ def _factor_begin(i, data):
     x, kind, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
     # sums: rho^ / fac_w, V_j grad W_ij over fluid (g) and wall (w) neighbours, sum of |V_j grad W_ij|^2
     # over fluid ones, the neighbour count
-    return kind[i] == 0, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
+    return True, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
 
 
 @njit(inline="always")
@@ -131,7 +141,8 @@ def _factor_end(i, data, acc):
     # i's own stiffness moves i by -dt k_i (g + w) (eq. 1) and its fluid neighbours by
     # dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
     cut = (g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2  # |sum_j V_j grad W_ij|^2: 0 in a full support
-    den = cut + s2
+    # a wall particle does not move: its own stiffness moves only its fluid neighbours
+    den = cut + s2 if kind[i] == 0 else s2
     alpha[i] = 1.0 / den if den * r2max > 1e-9 else 0.0
     n_nb[i] = nn
     gap[i] = cut**0.5 / inv_h
@@ -155,9 +166,6 @@ def density_factor(x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w,
 @njit(inline="always")
 def _rate_begin(i, data):
     x, v, kind, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
-    if kind[i] != 0:
-        out[i] = 0.0
-        return False, cells[i], 0.0, 0.0, 0.0, 0.0
     return True, cells[i], x[i, 0], x[i, 1], x[i, 2], 0.0
 
 
@@ -210,8 +218,7 @@ def _pacc_pair(i, j, r0, r1, r2, rr, data, acc):
     if rr < tiny:
         return acc
     ki, a0, a1, a2 = acc
-    kk = ki + k[j] if kind[j] == 0 else ki  # a wall: the fluid's own stiffness (Akinci et al. 2012)
-    f = kk * vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
+    f = (ki + k[j]) * vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
     return ki, a0 - f * r0, a1 - f * r1, a2 - f * r2
 
 
@@ -355,7 +362,8 @@ def _wall_pair(s, i, r0, r1, r2, rr, data, f_):
     sel, x, kind, vol, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
     if kind[i] != 0:
         return f_
-    f = mass[i] * vol[sel[s]] * (kappa[i] + kappa_v[i]) * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
+    b = sel[s]
+    f = mass[i] * vol[b] * (kappa[i] + kappa_v[i] + kappa[b] + kappa_v[b]) * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
     return f_[0] - f * r0, f_[1] - f * r1, f_[2] - f * r2
 
 
@@ -383,6 +391,17 @@ def lattice_sum(kernel, h: float, dp: float, dim: int) -> float:
     return float(dp**dim * np.sum(kernel.w(np.sqrt(bulk_distances2(kernel.radius(h), dp, dim)), h, dim)))
 
 
+def lattice_gradient_sum(kernel, h: float, dp: float, dim: int) -> float:
+    """sum_j |V grad W(x_i - x_j)|^2 [1/m^2] over a lattice of spacing dp around a bulk particle,
+    V = dp^d / lattice_sum: the factor 1 / alpha of a bulk particle (eq. 9's second term)."""
+    from ..geometry import bulk_distances2
+
+    r = np.sqrt(bulk_distances2(kernel.radius(h), dp, dim))
+    r = r[r > 0]
+    vol = dp**dim / lattice_sum(kernel, h, dp, dim)
+    return float(np.sum((vol * kernel.dwdr(r, h, dim)) ** 2))
+
+
 @dataclass
 class SolveStats:
     """Iterations and errors of one solver over a run: the summary's numbers."""
@@ -408,6 +427,7 @@ class SolveStats:
                 f"{prefix}_error_max": self.worst_error}
 
 
+@register_scheme
 @dataclass
 class DFSPH(Scheme):
     """The divergence-free incompressible scheme: its solvers and its own step.
@@ -435,7 +455,8 @@ class DFSPH(Scheme):
     divergence_stats: SolveStats = field(default_factory=SolveStats)
 
     name = "dfsph"
-    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0")
+    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
+               "min_iterations", "max_iterations")
     wall_treatments = ("dynamic",)
     reads = ("v", "rho", "mass", "kind")
 
@@ -447,15 +468,16 @@ class DFSPH(Scheme):
         self._fac_w = sig / self.h**self.dim
         self._fac_g = sig / self.h ** (self.dim + 2)
         self._n = -1
+        self._volumes_at = None  # the particle count the wall volumes were last computed for (None: not yet)
         self._dt = None  # the last step's dt [s] (the divergence solve's)
         self.min_neighbours = 0
         self.lattice_sum = 1.0
+        self.bulk_coupling = 0.0
 
     # -- the case ---------------------------------------------------------------------------
     @classmethod
     def from_case(cls, case, treatments) -> "DFSPH":
-        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")
-                if hasattr(case, k)}  # the solvers' options, once the case model has them
+        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")}
         return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim,
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, **opts)
@@ -474,6 +496,19 @@ class DFSPH(Scheme):
             bad("diffusivity", case.diffusivity, "0 with scheme = 'dfsph' (heat conduction is not built into it yet)")
         if case.c0 is None and case.g_norm == 0 and case.alpha > 0:
             bad("c0", None, "a speed with alpha > 0 and no gravity (the artificial viscosity's scale), or alpha = 0")
+        for name, lo, hi in (("density_error", 0.0, 0.1), ("divergence_error", 0.0, 1.0)):
+            v = getattr(case, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and lo < v <= hi):
+                bad(name, v, f"a fraction of rho0 in ({lo:g}, {hi:g}]")
+        for name in ("min_iterations", "max_iterations"):
+            v = getattr(case, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "min_iterations" else 1):
+                bad(name, v, "an integer >= " + ("0" if name == "min_iterations" else "1"))
+        if case.min_iterations > case.max_iterations:
+            bad("min_iterations", case.min_iterations, f"at most max_iterations ({case.max_iterations})")
+        if case.phases:
+            bad("phases", [q.name for q in case.phases], "no [[phase]] tables with scheme = 'dfsph' (one fluid; "
+                "several phases need scheme = 'multiphase')")
         for k, b in enumerate(case.fluids):
             if b.density is not None and b.density != case.rho0:
                 bad(f"fluids[{k}].density", b.density, f"rho0 ({case.rho0}) with scheme = 'dfsph' (one phase)")
@@ -494,6 +529,18 @@ class DFSPH(Scheme):
             if name not in ps.fields:
                 ps.add_field(name, np.zeros(ps.n))
 
+    def hydrostatic_start(self, system) -> None:
+        """The density solve's warm start at t = 0: kappa = |g| (top - z) in the blocks that start
+        hydrostatic (kappa = p / rho0 at rest density), so still water starts in balance instead
+        of building its pressure over its first second (its floor pressure then swung by 13 %)."""
+        ps, case = system.particles, system.case
+        fluid = ps.kind == 0
+        up = self.dim - 1
+        for b in case.fluids:
+            if b.hydrostatic:
+                inside = fluid & b.shape.contains(ps.x[:, : self.dim])
+                ps.kappa[inside] = case.g_norm * np.maximum(b.shape.hi[up] - ps.x[inside, up], 0.0)
+
     @staticmethod
     def density_bounds(rho0: float) -> tuple[float, float]:
         """Summed densities: a lone splash particle has about 0.25 rho0 (its own kernel's
@@ -510,9 +557,13 @@ class DFSPH(Scheme):
 
     def setup(self, system, integrator) -> None:
         self.integrator = None  # the scheme takes its own step
+        self.set_up = True
         self.min_neighbours = int(BULK_FRACTION * system.bulk_neighbours)
         self.lattice_sum = lattice_sum(self.kernel, self.h, system.dp, self.dim)
+        self.bulk_coupling = lattice_gradient_sum(self.kernel, self.h, system.dp, self.dim)
         self.init_fields(system.particles, None)
+        if system.particles.n and not np.any(system.particles.kappa):
+            self.hydrostatic_start(system)
 
     # -- buffers ----------------------------------------------------------------------------
     def _buffers(self, n: int) -> None:
@@ -540,13 +591,16 @@ class DFSPH(Scheme):
         h = self.h
         r2 = self.radius**2
         np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=self.vol)
+        self._volumes_at = ps.n
         density_factor(ps.x, ps.kind, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_w,
                        self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap)
         fluid = ps.kind == 0
         ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
         self._n_fluid = max(int(fluid.sum()), 1)
-        # the free surface, held at zero pressure: a support short of its rest density or of neighbours
-        self.free = fluid & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
+        # the unknowns: fluid particles, and wall particles with fluid in reach (alpha > 0); the
+        # free surface held at zero pressure: a support short of its rest density or of neighbours
+        coupled = (self.alpha > 0) & (self.alpha * (WALL_COUPLING * self.bulk_coupling) <= 1.0) & (self.rho_hat >= FULL_DENSITY)
+        self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
@@ -592,28 +646,39 @@ class DFSPH(Scheme):
         r = b - apply(x, self.q)
         a_total = acc.copy()  # a^p(x), kept up to date with x
         m = self.alpha * (1.0 / (dt * dt))
-        z = m * r
-        p = z.copy()
-        rz = float(r @ z)
         n = self._n_fluid
         err = float(np.abs(r).sum()) / n
         it = 0
-        while (err > tol or it < least) and it < self.max_iterations and rz > 0.0:
-            q = apply(p, self.q)
-            pq = float(p @ q)
-            if not pq > 0.0:
+        z = m * r
+        az = apply(z, self.q).copy()
+        acc_p = acc.copy()  # a^p(p)
+        p = z.copy()
+        ap = az.copy()
+        zaz = float(z @ az)
+        while (err > tol or it < least) and it < self.max_iterations and zaz > 0.0:
+            map_ = m * ap
+            den = float(ap @ map_)
+            if not den > 0.0:
                 break
-            a = rz / pq
+            a = zaz / den
             x += a * p
-            a_total += a * acc
-            r -= a * q
+            a_total += a * acc_p
+            r -= a * ap
+            z -= a * map_
             err = float(np.abs(r).sum()) / n
-            z = m * r
-            rz_new = float(r @ z)
-            p *= rz_new / rz
-            p += z
-            rz = rz_new
             it += 1
+            if (err <= tol and it >= least) or it >= self.max_iterations:
+                break
+            az = apply(z, az)
+            zaz_new = float(z @ az)
+            beta = zaz_new / zaz
+            zaz = zaz_new
+            p *= beta
+            p += z
+            ap *= beta
+            ap += az
+            acc_p *= beta
+            acc_p += acc
         _add_fluid(ps.v, a_total, ps.kind, dt)
         return it, err, err <= tol
 
@@ -665,8 +730,8 @@ class DFSPH(Scheme):
         solves (the stiffness sums of eq. 1); wall particles: 0."""
         self._buffers(ps.n)
         fluid = ps.kind == 0
-        rh = ps.rho / self.rho0
-        self.p[:] = np.where(fluid, self.rho0 * rh * rh * (ps.kappa + ps.kappa_v), 0.0)
+        rh = np.where(fluid, ps.rho / self.rho0, 1.0)
+        self.p[:] = self.rho0 * rh * rh * (ps.kappa + ps.kappa_v)
 
     def wall_forces(self, view, cl, selection, p, out) -> None:
         """The pressure force (n, 3) [N] of the fluid on the selected wall particles: the
@@ -674,7 +739,7 @@ class DFSPH(Scheme):
         stiffnesses and the wall volumes of the last step."""
         cells, start, nx, ny, dim, reach = cl.args
         ps = view
-        if self._n != ps.n:
+        if self._volumes_at != ps.n:  # no solve yet (t = 0, or just resumed): no pressure to read
             out[:] = np.nan
             return
         _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, self.vol, ps.mass, ps.kappa, ps.kappa_v,
@@ -694,6 +759,7 @@ class DFSPH(Scheme):
 
     def restored(self, ps) -> None:
         self._n = -1
+        self._volumes_at = None
 
     def preflight(self, system, report) -> float:
         """The step the flow's expected speed allows: cfl h / sqrt(2 g H) (the dam-break front's

@@ -1,5 +1,5 @@
-"""The validation cases of rigid bodies (bodies/): a floating box's draft against Archimedes, a
-sinking disc's and a sinking ball's accelerations against the added masses of a circle and a
+"""The validation cases of rigid bodies (bodies/): a floating box's draft against Archimedes (in
+2D and in 3D, six degrees of freedom), a sinking disc's and a sinking ball's accelerations against the added masses of a circle and a
 sphere, and a neutrally buoyant body at rest. Each runs a built-in case (quick: coarser and shorter, for CI).
 """
 from __future__ import annotations
@@ -65,6 +65,51 @@ def floating_box(ctx: Context) -> Outcome:
         f"{amp_late * 1e3:.2f} mm at the end. The quick run (dp = 0.02 m) is judged at 2.5 %: at that resolution the "
         "ghost walls leave the fluid 1.6 % further off the box than the lattice (docs/results.md); the built-in "
         "resolution is judged at the 1 % target.")
+
+
+def floating_box_3d(ctx: Context) -> Outcome:
+    """The 3D box (six degrees of freedom): its draft at rest against m / (rho0 A), A its
+    waterline area, its heave decaying, no tilt and no drift. Judged at the case's dp = 0.02 m
+    (the draft 5 dp); the quick run (dp = 0.04 m, the draft 2.5 dp) is reported."""
+    kw = dict(dp=0.04) if ctx.quick else {}
+    res, run, wall = ctx.simulate("floating-box-3d", **kw)
+    case = res.system.case
+    body = res.system.bodies.motions[0]
+    lo, hi = (np.asarray(c, dtype=float) for c in (case.bodies[0].shape.lo, case.bodies[0].shape.hi))
+    area = float((hi[0] - lo[0]) * (hi[1] - lo[1]))
+    expected = body.mass / (case.rho0 * area)
+    pr = run.probes
+    t, bottom = pr["t"], pr["bottom"]
+    level = 0.4 + pr["eta"]
+    t_end = res.summary["t_end"]
+    draft, periods, amp_late = rest_draft(t, bottom, level, t_end - 2.0)
+    first = (t > 0.05) & (t < 1.05)
+    amp_first = float(np.ptp(bottom[first]) / 2)
+    err = abs(draft / expected - 1) * 100
+    b = run.body(0)
+    tilt = np.degrees(np.arccos(np.clip(1.0 - 2.0 * (b["qx"] ** 2 + b["qy"] ** 2), -1.0, 1.0)))  # body z from global z
+    drift = np.hypot(b["x"] - b["x"][0], b["y"] - b["y"][0])
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, level - bottom, lw=1, label=f"lisse: waterline - bottom, dp = {res.summary['dp']:g} m")
+    ax.axhline(expected, color="k", ls="--", label=f"m / (rho0 A) = {expected:.4g} m")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("draft [m]")
+    ax.legend(fontsize=8)
+    ax.set_title("floating box in 3D (density 500 kg/m^3): draft")
+    judged = None if ctx.quick else 1.0
+    return Outcome("floating-box-3d", [
+        Metric(f"draft at rest vs m / (rho0 A), over {periods} heave periods", err, judged, unit="%"),
+        Metric("heave amplitude in the last periods / in the first second", amp_late / amp_first, 1.0),
+        Metric("largest tilt (roll and pitch)", float(tilt.max()), 1.0, unit="deg"),
+        Metric("largest horizontal drift", float(drift.max() / case.dp), None, unit="dp"),
+        Metric("escaped particles", res.summary["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("floating-box-3d"))], _n(res), wall,
+        f"dp = {res.summary['dp']:g} m, t_end = {t_end:g} s",
+        f"Draft {draft:.5g} m against {expected:.4g} m; heave amplitude {amp_first * 1e3:.2f} mm in the first second, "
+        f"{amp_late * 1e3:.2f} mm at the end; tilt at most {tilt.max():.3g} deg, drift at most "
+        f"{drift.max() * 1e3:.3g} mm. Judged (1 %) at the case's dp = 0.02 m (the draft 5 dp); the quick run "
+        "(dp = 0.04 m, the draft 2.5 dp) is reported.")
 
 
 def sinking_cylinder(ctx: Context) -> Outcome:
@@ -158,5 +203,5 @@ def neutral_body(ctx: Context) -> Outcome:
         "at dp = 0.01 m only; the quick run (dp = 0.02 m, 2 s) is reported.")
 
 
-CASES = {"floating-box": floating_box, "sinking-cylinder": sinking_cylinder, "sinking-sphere": sinking_sphere,
+CASES = {"floating-box": floating_box, "floating-box-3d": floating_box_3d, "sinking-cylinder": sinking_cylinder, "sinking-sphere": sinking_sphere,
          "neutral-body": neutral_body}
