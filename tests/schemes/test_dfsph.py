@@ -1,4 +1,5 @@
-"""The incompressible scheme (schemes/dfsph.py): rest density of the starting lattice, the
+"""The incompressible scheme (schemes/dfsph.py, not registered yet: each test registers it for
+itself): rest density of the starting lattice, the
 pressure force as the adjoint of the density's rate (no work on a divergence-free flow), the
 solve's matrix symmetric and positive with the wall particles' rows, the density prediction of
 second order, one solve to its tolerance on a still column, still water in balance, a coarse dam
@@ -14,13 +15,15 @@ from lisse.validate.reference import dam_break_front_error
 
 @pytest.fixture
 def dfsph():
-    assert SCHEMES["dfsph"] is DFSPH
-    return DFSPH
+    SCHEMES["dfsph"] = DFSPH
+    yield DFSPH
+    del SCHEMES["dfsph"]
 
 
-def _prepared(name="hydrostatic", **kw):
+def _prepared(name="hydrostatic", wall_unknowns=True, **kw):
     """A Simulation of the case under dfsph with its densities and factors at t = 0."""
     sim = lisse.Simulation(lisse.builtin_case(name, scheme="dfsph", **kw))
+    sim.scheme.wall_unknowns = wall_unknowns
     sim.scheme._prepare(sim.system)
     return sim
 
@@ -38,7 +41,7 @@ def _operators(sim):
 
     def rate(v):
         out = np.zeros(ps.n)
-        density_rate(ps.x, v, ps.kind, sc.vol, *args, out)
+        density_rate(ps.x, v, np.ones(ps.n, dtype=np.bool_), sc.vol, *args, out)
         return out
 
     return ps, acc, rate
@@ -152,7 +155,9 @@ def test_still_water_stays_in_balance(dfsph, tmp_path):
     before the wall particles had stiffnesses of their own), the water at rest, every solve
     converged, and at least 20 x fewer steps than WCSPH's acoustic step would take."""
     case = lisse.builtin_case("hydrostatic", scheme="dfsph", dp=0.05, t_end=3.0, frames=1)
-    res = lisse.Simulation(case).run(tmp_path / "run")
+    sim = lisse.Simulation(case)
+    sim.scheme.wall_unknowns = True
+    res = sim.run(tmp_path / "run")
     run = lisse.load_run(tmp_path / "run")
     t, p = run.probes["t"], run.probes["bottom"]
     late = t >= 2.0

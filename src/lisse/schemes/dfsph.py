@@ -1,13 +1,31 @@
 """Divergence-free SPH (DFSPH): an incompressible liquid whose time step is set by the flow's
 speed, not by a speed of sound (Bender & Koschier 2017, "Divergence-free SPH for incompressible
 and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one making the
-velocities divergence-free, one removing the density error they would cause. `scheme = "dfsph"`.
+velocities divergence-free, one removing the density error they would cause.
 
-What it does and costs (docs/results.md, "Incompressible SPH"): still water in balance (the
-hydrostatic tank's floor gauge within 0.2 % of rho0 g H at t = 10 s, with 0.7 % of noise at the
-default tolerance), the dam break's front as WCSPH's, 15-100 x fewer steps than WCSPH; but each
-step takes 10-20 solver iterations of two neighbour passes each, so in 2D it is no faster
-than WCSPH.
+Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
+its own runs). What holds (docs/results.md, "Incompressible SPH"): with `wall_unknowns`, still
+water in balance (the hydrostatic tank's floor gauge 1.0032 rho0 g H at t in [9, 10] s with 0.76
+% of noise at the default tolerance, 0.08 % at density_error = 1e-5 with 66 iterations a step;
+850 steps for 10 s against about 85,000); with the default Akinci walls, the coarse dam break's
+front (dp = 0.05 m) within 12 % of Martin & Moyce. What does not: with `wall_unknowns`, at dp =
+0.035 m the dam break blows up at t = 0.72 s, when the surge hits the far wall: there a few
+fluid particles touch many wall unknowns, more rows than the fluid's velocities can satisfy, so
+the solve's matrix is singular and its target inconsistent, and the stiffnesses of a fluid
+particle and of the wall beside it grow to +-10^7 m^2/s^2 of opposite signs. Softening the wall
+rows (A + lambda diag on them, lambda 0.1-2, also as a pull towards the last step's values) kept
+that dam break to 0.75 s but brought the still tank's noise back to 5-15 %; taking only wall
+particles with at least 0.25-0.3 of a bulk particle's fluid coupling kept it too, with noise of
+1-6.5 % and stiffness spikes of +-6,000. So `wall_unknowns` is off by default: Akinci's walls
+and conjugate gradients, whose still tank is noisy (1.014 rho0 g H, 9.3 %). And each step costs
+12-20 iterations of two neighbour passes: the dam break at dp = 0.0175 m takes about 0.16-0.24 s
+a step on the shared 2-core host, against WCSPH's 1.4 ms, for 20 x fewer steps: no faster than
+WCSPH.
+It needs, before it is registered: wall unknowns chosen so that the system stays consistent at
+impacts (e.g. one unknown per wall contact instead of per wall particle, or the wall rows
+solved as inequalities), cheaper iterations (a per-step list of the pairs' V_j grad W_ij
+instead of the cell rows in every iteration), and the case options (density_error,
+divergence_error, min_iterations, max_iterations).
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
@@ -18,8 +36,8 @@ treatment's layers of particles on the fluid's lattice, of known volume. (Akinci
 V_b = 1 / sum_k W_bk over wall particles, made for one irregular layer, gives the layer next to
 the fluid 1.5-1.8 dp^2 in 2D: still water started at 1.10 rho0 beside the walls.)
 
-The wall particles beside the water are unknowns of the solves as the fluid's are: each has a
-stiffness kappa_b and its density is held as a fluid particle's is, only it does not move (the
+With `wall_unknowns`, the wall particles beside the water are unknowns of the solves as the
+fluid's are: each has a stiffness kappa_b and its density is held as a fluid particle's is, only it does not move (the
 pressure boundaries of Band et al. 2018, "Pressure boundaries for implicit incompressible SPH",
 ACM TOG 37(2):14). With grad W_ij = grad_i W(x_i - x_j) [1/m^(d+1)], the pressure acceleration
 of a fluid particle is
@@ -42,7 +60,8 @@ the fluid beside every wall carried twice its pressure, the floor gauge read 1.0
 not adjoint; relaxed projected Jacobi iterations as IISPH's, with or without the hydrostatic
 difference between the wall particle and i) took 180-230 iterations a step and left 0.4-1.5 m/s
 in still water; a wall stiffness extrapolated from the last step's fluid (Adami et al. 2012)
-fed back on the solve and blew up within a second. With wall unknowns: 1.002 rho0 g H, 0.7 %.
+fed back on the solve and blew up within a second. With wall unknowns: 1.003 rho0 g H, 0.76 %
+(and the blow-up at impacts above). A wall particle's target is one-sided: walls push, never pull.
 
 Each solve finds kappa with A kappa = b, A kappa = -dt^2 D(a^p(kappa)) (symmetric, positive
 definite where the free surface holds kappa = 0), by the conjugate residual method (it lowers
@@ -99,7 +118,7 @@ from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
-from .base import Scheme, register_scheme
+from .base import Scheme
 from .wcsph import _vec3
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
@@ -165,13 +184,16 @@ def density_factor(x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w,
 
 @njit(inline="always")
 def _rate_begin(i, data):
-    x, v, kind, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
+    x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
+    if not rows[i]:
+        out[i] = 0.0
+        return False, cells[i], 0.0, 0.0, 0.0, 0.0
     return True, cells[i], x[i, 0], x[i, 1], x[i, 2], 0.0
 
 
 @njit(inline="always")
 def _rate_pair(i, j, r0, r1, r2, rr, data, dsum):
-    x, v, kind, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
+    x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
     if rr < tiny:
         return dsum
     dim = len(dtag)
@@ -193,14 +215,15 @@ _rate_rows = cell_rows(_rate_begin, _rate_pair, _rate_end, fastmath=_FASTMATH)
 
 
 @njit(cache=True, parallel=True)
-def density_rate(x, v, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
-    """D_i = sum_j V_j (v_i - v_j) . grad W_ij [1/s] for every fluid particle (walls with their own
-    velocity; 0 for wall particles): the rate of change of rho^ the velocities v cause."""
+def density_rate(x, v, rows, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
+    """D_i = sum_j V_j (v_i - v_j) . grad W_ij [1/s] for every particle i where the mask `rows` is
+    true (walls with their own velocity; 0 elsewhere): the rate of change of rho^ the velocities
+    v cause."""
     n = x.shape[0]
     for chunk in prange((n + ROWS - 1) // ROWS):
         lo = np.int64(chunk) * ROWS
         _rate_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                   (x, v, kind, vol, cells, dtag, ktag, fac_g, inv_h, 1e-24 * r2max, out))
+                   (x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, 1e-24 * r2max, out))
 
 
 @njit(inline="always")
@@ -427,7 +450,6 @@ class SolveStats:
                 f"{prefix}_error_max": self.worst_error}
 
 
-@register_scheme
 @dataclass
 class DFSPH(Scheme):
     """The divergence-free incompressible scheme: its solvers and its own step.
@@ -451,12 +473,12 @@ class DFSPH(Scheme):
     divergence_error: float = 1e-3
     min_iterations: int = 2
     max_iterations: int = 100
+    wall_unknowns: bool = False  # the wall particles beside the water as unknowns (module docstring); else Akinci's walls
     density_stats: SolveStats = field(default_factory=SolveStats)
     divergence_stats: SolveStats = field(default_factory=SolveStats)
 
     name = "dfsph"
-    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
-               "min_iterations", "max_iterations")
+    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0")
     wall_treatments = ("dynamic",)
     reads = ("v", "rho", "mass", "kind")
 
@@ -477,7 +499,8 @@ class DFSPH(Scheme):
     # -- the case ---------------------------------------------------------------------------
     @classmethod
     def from_case(cls, case, treatments) -> "DFSPH":
-        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")}
+        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")
+                if hasattr(case, k)}  # the solvers' options, once the case model has them
         return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim,
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, **opts)
@@ -496,16 +519,6 @@ class DFSPH(Scheme):
             bad("diffusivity", case.diffusivity, "0 with scheme = 'dfsph' (heat conduction is not built into it yet)")
         if case.c0 is None and case.g_norm == 0 and case.alpha > 0:
             bad("c0", None, "a speed with alpha > 0 and no gravity (the artificial viscosity's scale), or alpha = 0")
-        for name, lo, hi in (("density_error", 0.0, 0.1), ("divergence_error", 0.0, 1.0)):
-            v = getattr(case, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and lo < v <= hi):
-                bad(name, v, f"a fraction of rho0 in ({lo:g}, {hi:g}]")
-        for name in ("min_iterations", "max_iterations"):
-            v = getattr(case, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "min_iterations" else 1):
-                bad(name, v, "an integer >= " + ("0" if name == "min_iterations" else "1"))
-        if case.min_iterations > case.max_iterations:
-            bad("min_iterations", case.min_iterations, f"at most max_iterations ({case.max_iterations})")
         if case.phases:
             bad("phases", [q.name for q in case.phases], "no [[phase]] tables with scheme = 'dfsph' (one fluid; "
                 "several phases need scheme = 'multiphase')")
@@ -599,19 +612,21 @@ class DFSPH(Scheme):
         self._n_fluid = max(int(fluid.sum()), 1)
         # the unknowns: fluid particles, and wall particles with fluid in reach (alpha > 0); the
         # free surface held at zero pressure: a support short of its rest density or of neighbours
-        coupled = (self.alpha > 0) & (self.alpha * (WALL_COUPLING * self.bulk_coupling) <= 1.0) & (self.rho_hat >= FULL_DENSITY)
+        coupled = self.wall_unknowns & ((self.alpha > 0) & (self.alpha * (WALL_COUPLING * self.bulk_coupling) <= 1.0)
+                   & (self.rho_hat >= FULL_DENSITY))
         self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
-        """One solver's preconditioned conjugate gradients for the stiffnesses kappa of eq. (1)
-        that remove the predicted compression b of the current velocities: A kappa = b with
-        A kappa = -dt^2 D(a^p(kappa)) (symmetric: the pressure force is the adjoint of the
-        density's rate), b = max(rho^ + dt D(v) - 1, 0) (density solver) or max(dt D(v), 0)
-        (divergence solver), the free-surface particles held at kappa = 0; preconditioned by
-        the diagonal dt^2 / alpha; started from the last step's kappa (warm start). Then
-        v += dt a^p(kappa). Returns (iterations, mean |residual| reached, converged): the
-        residual is the compression left, a fraction of rho0."""
+        """One solver's preconditioned conjugate residuals for the stiffnesses kappa of eq. (1)
+        (fluid and the unknown walls) that remove the predicted compression b of the current
+        velocities: A kappa = b with A kappa = -dt^2 D(a^p(kappa)) (symmetric: the pressure force
+        is the adjoint of the density's rate), b = rho^ + dt D(v) - 1 (density solver; one-sided
+        where the support is cut) or dt D(v) (divergence solver), the free-surface particles held
+        at kappa = 0; preconditioned by the diagonal dt^2 / alpha; started from the last step's
+        kappa (warm start). One product with A an iteration (A p and a^p(p) are updated from
+        A z and a^p(z)). Then v += dt a^p(kappa). Returns (iterations, mean |residual| reached,
+        converged): the residual is the compression left, a fraction of rho0."""
         ps = system.particles
         cells, start, nx, ny, dim, reach = system.cell_list.args
         kappa = ps.kappa_v if divergence else ps.kappa
@@ -621,18 +636,18 @@ class DFSPH(Scheme):
         args = (cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / h, r2)
         free = self.free
         d = self.d
-        density_rate(ps.x, ps.v, ps.kind, self.vol, *args, d)
+        density_rate(ps.x, ps.v, free, self.vol, *args, d)
         if divergence:  # the rate of compression, both ways: the velocities become divergence-free
             b = dt * d
         else:  # the compression: both ways where the support is complete, else only compression
             b = self.rho_hat + dt * d - 1.0
-            np.maximum(b, 0.0, out=b, where=~self.full)
+            np.maximum(b, 0.0, out=b, where=~self.full | (ps.kind != 0))  # walls push, never pull
         b[~free] = 0.0
         acc = self.acc_p
 
         def apply(k, out):  # A k, and a^p(k) into acc
             pressure_acceleration(ps.x, ps.kind, self.vol, k, *args, acc)
-            density_rate(ps.x, acc, ps.kind, self.vol, *args, out)
+            density_rate(ps.x, acc, free, self.vol, *args, out)
             out *= -dt * dt
             out[~free] = 0.0
             return out
@@ -647,10 +662,20 @@ class DFSPH(Scheme):
         a_total = acc.copy()  # a^p(x), kept up to date with x
         m = self.alpha * (1.0 / (dt * dt))
         n = self._n_fluid
+        if self.wall_unknowns:  # conjugate residuals
+            it, err = self._residuals(apply, x, r, m, a_total, acc, tol, least, n)
+        else:  # conjugate gradients (with Akinci's walls: the residuals let a particle through a wall)
+            it, err = self._gradients(apply, x, r, m, a_total, acc, tol, least, n)
+        _add_fluid(ps.v, a_total, ps.kind, dt)
+        return it, err, err <= tol
+
+    def _residuals(self, apply, x, r, m, a_total, acc, tol, least, n):
+        """Preconditioned conjugate residuals on x (in place), r = b - A x, m the preconditioner's
+        diagonal; a_total += a^p of each update. Returns (iterations, mean |r| / n)."""
         err = float(np.abs(r).sum()) / n
         it = 0
         z = m * r
-        az = apply(z, self.q).copy()
+        az = apply(z, np.empty_like(r)).copy()
         acc_p = acc.copy()  # a^p(p)
         p = z.copy()
         ap = az.copy()
@@ -679,8 +704,33 @@ class DFSPH(Scheme):
             ap += az
             acc_p *= beta
             acc_p += acc
-        _add_fluid(ps.v, a_total, ps.kind, dt)
-        return it, err, err <= tol
+        return it, err
+
+    def _gradients(self, apply, x, r, m, a_total, acc, tol, least, n):
+        """Preconditioned conjugate gradients, the same contract as _residuals."""
+        err = float(np.abs(r).sum()) / n
+        it = 0
+        z = m * r
+        p = z.copy()
+        rz = float(r @ z)
+        q = np.empty_like(r)
+        while (err > tol or it < least) and it < self.max_iterations and rz > 0.0:
+            q = apply(p, q)
+            pq = float(p @ q)
+            if not pq > 0.0:
+                break
+            a = rz / pq
+            x += a * p
+            a_total += a * acc
+            r -= a * q
+            err = float(np.abs(r).sum()) / n
+            z = m * r
+            rz_new = float(r @ z)
+            p *= rz_new / rz
+            p += z
+            rz = rz_new
+            it += 1
+        return it, err
 
     # -- the step ---------------------------------------------------------------------------
     def step(self, system, t: float, dt_max: float) -> float:
