@@ -114,3 +114,29 @@ def test_the_per_step_passes_go_through_the_backend(integrator):
     assert calls["sort"] >= 5 * evaluations
     for name in PER_STEP[integrator][1:] + ("health",):
         assert calls[name] == 5, name
+
+
+@pytest.mark.parametrize("name, overrides", [("taylor-green", dict(dp=0.05, t_end=0.01)),
+                                             ("hydrostatic", dict(dp=0.1, t_end=0.01, boundary="mirror"))])
+def test_the_image_sets_cell_lists_come_from_the_backend(monkeypatch, name, overrides):
+    """Periodic and mirror images are sorted on cell lists the backend makes, as the particles
+    are: a backend that replaces the CPU one replaces theirs too."""
+    import lisse.system
+    from lisse.backends import CpuBackend
+
+    made = []
+
+    class Recording(CpuBackend):
+        def cell_list(self, grid):
+            cl = super().cell_list(grid)
+            made.append(cl)
+            return cl
+
+    monkeypatch.setattr(lisse.system, "CpuBackend", Recording)
+    sim = Simulation(lisse.builtin_case(name, **overrides))
+    s = sim.system
+    images = s.periodic if s.periodic is not None else s.wall_images
+    assert images is not None and s.cell_list in made
+    assert any(cl is images.cell_list for cl in made) and images.cell_list is not s.cell_list
+    s.begin_step()
+    sim.scheme.step(s, 0.0, overrides["t_end"])  # the images sort on it

@@ -75,7 +75,7 @@ class System:
         self.periodic = None
         if case.periodic:
             try:
-                self.periodic = PeriodicImages(case.periodic, lo, hi, self.scheme.radius, dim)
+                self.periodic = PeriodicImages(case.periodic, lo, hi, self.scheme.radius, dim, self.backend.cell_list)
             except ValueError as e:
                 raise CaseError(str(e)) from None
             self.periodic.wrap(self.particles.x)
@@ -406,7 +406,7 @@ class System:
         self.cell_list = self.backend.cell_list(Grid.covering(lo, hi, grown, self.dim))
         self.cell_list.pairs = self.pairs
         if self.periodic is not None:
-            self.periodic = PeriodicImages(self.case.periodic, lo, hi, grown, self.dim)
+            self.periodic = PeriodicImages(self.case.periodic, lo, hi, grown, self.dim, self.backend.cell_list)
             self.images = self.periodic
 
     def restored(self) -> None:

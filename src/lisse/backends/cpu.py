@@ -14,10 +14,10 @@ one object, the System's `backend`:
   take at most GOOD_COPY_MAX_BYTES: a copy of every field is 185 bytes a particle in 3D WCSPH,
   740 MB at 4 x 10^6 particles, and a run that large has its latest checkpoint as its last good
   state).
+The image sets (periodic and mirror images, boundaries/) get their cell lists from it too.
 A later backend (GPU, domain decomposition) replaces this object. What it does not yet cover:
 the schemes' rates, whose neighbour passes are made by neighbours/traversal.py (a CPU loop
-generator: another backend needs its own), and the cell lists of the image sets (periodic and
-mirror images, boundaries/), which make their own.
+generator: another backend needs its own).
 
 Each pass is a flat parallel loop over the particles. Serial versions for small sets were
 tried and dropped: as functions of a range of rows they lost the parallel loop's vectorisation

@@ -54,11 +54,12 @@ class MirrorImages(ImageSet):
     """Builds the fluid + image particle set before each evaluation (the interface of
     boundaries/periodic.PeriodicImages: extend, sync, restrict, cell_list)."""
 
-    def __init__(self, tanks, radius: float, dim: int, grid):
+    def __init__(self, tanks, radius: float, dim: int, grid, cell_list=CellList):
+        """cell_list(grid): makes the image set's cell list (the System passes its backend's)."""
         self.tanks = tuple(tanks)
         self.radius = radius
         self.dim = dim
-        self.cell_list = CellList(grid)
+        self.cell_list = cell_list(grid)
         super().__init__()
 
     def images(self, ps, system):
@@ -181,7 +182,7 @@ class MirrorWalls(WallTreatment):
     def images_for(self, system, grid) -> MirrorImages:
         """The image set the loops see, on the System's cell grid."""
         tanks = [MirrorTank(k, w.body, w.slip_model(self.case.viscosity) == "no-slip") for k, w in self.walls]
-        self.images = MirrorImages(tanks, system.scheme.radius, self.case.dim, grid)
+        self.images = MirrorImages(tanks, system.scheme.radius, self.case.dim, grid, system.backend.cell_list)
         return self.images
 
     def constrain(self, system, t: float) -> int:

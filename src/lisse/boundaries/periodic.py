@@ -23,7 +23,8 @@ AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 class PeriodicImages(ImageSet):
     """Wraps positions into the domain and builds the real + image particle set."""
 
-    def __init__(self, axes, lo, hi, radius: float, dim: int):
+    def __init__(self, axes, lo, hi, radius: float, dim: int, cell_list=CellList):
+        """cell_list(grid): makes the image set's cell list (the System passes its backend's)."""
         self.axes = tuple(AXIS_INDEX[a] if isinstance(a, str) else int(a) for a in axes)
         self.lo = np.zeros(3)
         self.hi = np.zeros(3)
@@ -39,7 +40,7 @@ class PeriodicImages(ImageSet):
         for d in self.axes:
             glo[d] -= radius
             ghi[d] += radius
-        self.cell_list = CellList(Grid.covering(glo, ghi, radius, dim))
+        self.cell_list = cell_list(Grid.covering(glo, ghi, radius, dim))
         super().__init__()
 
     def wrap(self, x: np.ndarray) -> None:

@@ -28,6 +28,24 @@ def rest_draft(t, bottom, level, t_from: float):
     return float((lw[sl] - bw[sl]).mean()), max(len(ups) - 1, 0), float(np.ptp(bw[sl]) / 2)
 
 
+def _heave(ctx: Context, name: str, res, t, bottom, level, expected: float, area: str, title: str):
+    """A floating box's draft at rest over the last 2 s and its heave (rest_draft), and the
+    figure of its draft against the expected one: (draft, periods, late and first-second heave
+    amplitudes [m], figure path)."""
+    draft, periods, amp_late = rest_draft(t, bottom, level, res.summary["t_end"] - 2.0)
+    first = (t > 0.05) & (t < 1.05)
+    amp_first = float(np.ptp(bottom[first]) / 2)
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, level - bottom, lw=1, label=f"lisse: waterline - bottom, dp = {res.summary['dp']:g} m")
+    ax.axhline(expected, color="k", ls="--", label=f"m / (rho0 {area}) = {expected:.4g} m")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("draft [m]")
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    return draft, periods, amp_late, amp_first, _save(fig, ctx.figure(name))
+
+
 def floating_box(ctx: Context) -> Outcome:
     """The floating box's draft at rest against m / (rho0 B), and its heave decaying."""
     kw = dict(dp=0.02, t_end=3.0) if ctx.quick else {}
@@ -40,26 +58,17 @@ def floating_box(ctx: Context) -> Outcome:
     t, bottom = pr["t"], pr["bottom"]
     level = 0.4 + 0.5 * (pr["eta_left"] + pr["eta_right"])
     t_end = res.summary["t_end"]
-    draft, periods, amp_late = rest_draft(t, bottom, level, t_end - 2.0)
-    first = (t > 0.05) & (t < 1.05)
-    amp_first = float(np.ptp(bottom[first]) / 2)
+    draft, periods, amp_late, amp_first, figure = _heave(ctx, "floating-box", res, t, bottom, level, expected, "B",
+                                                         "floating box (density 500 kg/m^3): draft")
     err = abs(draft / expected - 1) * 100
     threshold = 2.5 if ctx.quick else 1.0
-    plt = figure_module()
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(t, level - bottom, lw=1, label=f"lisse: waterline - bottom, dp = {res.summary['dp']:g} m")
-    ax.axhline(expected, color="k", ls="--", label=f"m / (rho0 B) = {expected:.4g} m")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("draft [m]")
-    ax.legend(fontsize=8)
-    ax.set_title("floating box (density 500 kg/m^3): draft")
     b = run.body(0)
     return Outcome("floating-box", [
         Metric(f"draft at rest vs m / (rho0 B), over {periods} heave periods", err, threshold, unit="%"),
         Metric("heave amplitude in the last periods / in the first second", amp_late / amp_first, 1.0),
         Metric("largest roll angle", float(np.abs(b["angle"]).max()), 1.0, unit="deg"),
         Metric("escaped particles", res.summary["n_escaped"], 0),
-    ], [_save(fig, ctx.figure("floating-box"))], _n(res), wall,
+    ], [figure], _n(res), wall,
         f"dp = {res.summary['dp']:g} m, t_end = {t_end:g} s",
         f"Draft {draft:.5g} m against {expected:.4g} m; heave amplitude {amp_first * 1e3:.2f} mm in the first second, "
         f"{amp_late * 1e3:.2f} mm at the end. The quick run (dp = 0.02 m) is judged at 2.5 %: at that resolution the "
@@ -82,21 +91,12 @@ def floating_box_3d(ctx: Context) -> Outcome:
     t, bottom = pr["t"], pr["bottom"]
     level = 0.4 + pr["eta"]
     t_end = res.summary["t_end"]
-    draft, periods, amp_late = rest_draft(t, bottom, level, t_end - 2.0)
-    first = (t > 0.05) & (t < 1.05)
-    amp_first = float(np.ptp(bottom[first]) / 2)
+    draft, periods, amp_late, amp_first, figure = _heave(ctx, "floating-box-3d", res, t, bottom, level, expected, "A",
+                                                         "floating box in 3D (density 500 kg/m^3): draft")
     err = abs(draft / expected - 1) * 100
     b = run.body(0)
     tilt = np.degrees(np.arccos(np.clip(1.0 - 2.0 * (b["qx"] ** 2 + b["qy"] ** 2), -1.0, 1.0)))  # body z from global z
     drift = np.hypot(b["x"] - b["x"][0], b["y"] - b["y"][0])
-    plt = figure_module()
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(t, level - bottom, lw=1, label=f"lisse: waterline - bottom, dp = {res.summary['dp']:g} m")
-    ax.axhline(expected, color="k", ls="--", label=f"m / (rho0 A) = {expected:.4g} m")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("draft [m]")
-    ax.legend(fontsize=8)
-    ax.set_title("floating box in 3D (density 500 kg/m^3): draft")
     judged = None if ctx.quick else 1.0
     return Outcome("floating-box-3d", [
         Metric(f"draft at rest vs m / (rho0 A), over {periods} heave periods", err, judged, unit="%"),
@@ -104,7 +104,7 @@ def floating_box_3d(ctx: Context) -> Outcome:
         Metric("largest tilt (roll and pitch)", float(tilt.max()), 1.0, unit="deg"),
         Metric("largest horizontal drift", float(drift.max() / case.dp), None, unit="dp"),
         Metric("escaped particles", res.summary["n_escaped"], 0),
-    ], [_save(fig, ctx.figure("floating-box-3d"))], _n(res), wall,
+    ], [figure], _n(res), wall,
         f"dp = {res.summary['dp']:g} m, t_end = {t_end:g} s",
         f"Draft {draft:.5g} m against {expected:.4g} m; heave amplitude {amp_first * 1e3:.2f} mm in the first second, "
         f"{amp_late * 1e3:.2f} mm at the end; tilt at most {tilt.max():.3g} deg, drift at most "
