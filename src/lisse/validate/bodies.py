@@ -79,8 +79,8 @@ def floating_box(ctx: Context) -> Outcome:
 def floating_box_3d(ctx: Context) -> Outcome:
     """The 3D box (six degrees of freedom): its draft at rest against m / (rho0 A), A its
     waterline area, its heave decaying, no tilt and no drift. Judged at the case's dp = 0.02 m
-    (the draft 5 dp); the quick run (dp = 0.04 m, the draft 2.5 dp) is reported."""
-    kw = dict(dp=0.04) if ctx.quick else {}
+    (the draft 5 dp); the quick run (dp = 0.04 m, the draft 2.5 dp, 2.5 s) is reported."""
+    kw = dict(dp=0.04, t_end=2.5) if ctx.quick else {}
     res, run, wall = ctx.simulate("floating-box-3d", **kw)
     case = res.system.case
     body = res.system.bodies.motions[0]
