@@ -131,15 +131,15 @@ WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours'
 
 @njit(inline="always")
 def _factor_begin(i, data):
-    x, kind, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
     # sums: rho^ / fac_w, V_j grad W_ij over fluid (g) and wall (w) neighbours, sum of |V_j grad W_ij|^2
-    # over fluid ones, the neighbour count
-    return True, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
+    # over fluid ones, the neighbour count; wall particles only where they are unknowns (walls)
+    return kind[i] == 0 or walls, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
 
 
 @njit(inline="always")
 def _factor_pair(i, j, r0, r1, r2, rr, data, acc):
-    x, kind, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
     kcode = len(ktag) - 1
     s, g0, g1, g2, w0, w1, w2, s2, nn = acc
     q = rr**0.5 * inv_h
@@ -154,7 +154,7 @@ def _factor_pair(i, j, r0, r1, r2, rr, data, acc):
 
 @njit(inline="always")
 def _factor_end(i, data, acc):
-    x, kind, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
     s, g0, g1, g2, w0, w1, w2, s2, nn = acc
     rho_hat[i] = s * fac_w
     # i's own stiffness moves i by -dt k_i (g + w) (eq. 1) and its fluid neighbours by
@@ -171,15 +171,16 @@ _factor_rows = cell_rows(_factor_begin, _factor_pair, _factor_end, fastmath=_FAS
 
 
 @njit(cache=True, parallel=True)
-def density_factor(x, kind, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha,
-                   n_nb, gap):
-    """For every fluid particle: rho^ = sum_j V_j W_ij (self included), the DFSPH factor alpha
-    [m^2] and its number of neighbours (self excluded)."""
+def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat,
+                   alpha, n_nb, gap):
+    """For every fluid particle (and every wall particle where `walls`): rho^ = sum_j V_j W_ij
+    (self included), the DFSPH factor alpha [m^2] and its number of neighbours (self excluded);
+    the other wall particles keep what they held (wall_unknowns off: nothing reads them)."""
     n = x.shape[0]
     for chunk in prange((n + ROWS - 1) // ROWS):
         lo = np.int64(chunk) * ROWS
         _factor_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                     (x, kind, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap))
+                     (x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap))
 
 
 @njit(inline="always")
@@ -605,8 +606,8 @@ class DFSPH(Scheme):
         r2 = self.radius**2
         np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=self.vol)
         self._volumes_at = ps.n
-        density_factor(ps.x, ps.kind, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_w,
-                       self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap)
+        density_factor(ps.x, ps.kind, self.wall_unknowns, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag,
+                       self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap)
         fluid = ps.kind == 0
         ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
         self._n_fluid = max(int(fluid.sum()), 1)
@@ -675,7 +676,7 @@ class DFSPH(Scheme):
         err = float(np.abs(r).sum()) / n
         it = 0
         z = m * r
-        az = apply(z, np.empty_like(r)).copy()
+        az = apply(z, np.empty_like(r))
         acc_p = acc.copy()  # a^p(p)
         p = z.copy()
         ap = az.copy()
