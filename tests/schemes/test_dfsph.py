@@ -9,7 +9,7 @@ import pytest
 
 import lisse
 from lisse.schemes import SCHEMES
-from lisse.schemes.dfsph import DFSPH, density_rate, lattice_sum, pressure_acceleration
+from lisse.schemes.dfsph import DFSPH, lattice_sum
 from lisse.validate.reference import dam_break_front_error
 
 
@@ -29,22 +29,45 @@ def _prepared(name="hydrostatic", wall_unknowns=True, **kw):
 
 
 def _operators(sim):
-    sy, sc = sim.system, sim.scheme
-    ps = sy.particles
-    cells, start, nx, ny, dim, reach = sy.cell_list.args
-    args = (cells, start, nx, ny, sc._dtag, reach, sc._ktag, sc._fac_g, 1.0 / sc.h, sc.radius**2)
+    """The solve's two passes over the step's neighbour rows (schemes/solver_rows.py)."""
+    sc = sim.scheme
+    ps = sim.system.particles
 
     def acc(k):
-        out = np.zeros((ps.n, 3))
-        pressure_acceleration(ps.x, ps.kind, sc.vol, k, *args, out)
-        return out
+        return sc.rows.pressure_acceleration(ps.x, ps.kind, k, sc._dtag, np.zeros((ps.n, 3)))
 
     def rate(v):
-        out = np.zeros(ps.n)
-        density_rate(ps.x, v, np.ones(ps.n, dtype=np.bool_), sc.vol, *args, out)
-        return out
+        return sc.rows.density_rate(ps.x, v, np.ones(ps.n, dtype=np.bool_), sc._dtag, np.zeros(ps.n))
 
     return ps, acc, rate
+
+
+def test_the_neighbour_rows_give_the_operators_summed_over_all_pairs(dfsph):
+    """The step's rows against the sums over every pair of particles (a dense matrix of
+    distances): a^p_i = -sum_j V_j (k_i + k_j) grad W_ij for fluid i, D_i = sum_j V_j (v_i - v_j)
+    . grad W_ij for the listed rows (the fluid and the wall unknowns), for random k and v."""
+    sim = _prepared(dp=0.1)
+    sc = sim.scheme
+    ps, acc, rate = _operators(sim)
+    listed = (ps.kind == 0) | sc.free
+    rng = np.random.default_rng(4)
+    k = np.where(listed, rng.normal(size=ps.n), 0.0)
+    v = rng.normal(size=(ps.n, 3))
+    v[:, 2] = 0.0
+    r = ps.x[:, None, :2] - ps.x[None, :, :2]
+    d = np.sqrt((r**2).sum(axis=2))
+    near = (d > 0) & (d < sc.radius)
+    dw = np.zeros_like(d)
+    dw[near] = sc.kernel.dwdr(d[near], sc.h, 2) / d[near]
+    g = sc.vol[None, :, None] * dw[:, :, None] * r  # V_j grad_i W_ij
+    a_ref = -np.sum((k[:, None] + k[None, :])[:, :, None] * g, axis=1)
+    d_ref = np.sum(((v[:, None, :2] - v[None, :, :2]) * g).sum(axis=2), axis=1)
+    fluid = ps.kind == 0
+    scale = np.abs(a_ref[fluid]).max()
+    assert np.abs(acc(k)[fluid, :2] - a_ref[fluid]).max() < 1e-12 * scale
+    assert np.abs(acc(k)[~fluid]).max() == 0.0
+    assert np.abs(rate(v)[listed] - d_ref[listed]).max() < 1e-12 * np.abs(d_ref[listed]).max()
+    assert sc.rows.pairs == near[listed].sum()
 
 
 def test_the_lattice_sum_is_the_summed_density_of_a_bulk_particle():
@@ -73,6 +96,7 @@ def test_the_pressure_force_does_no_work_on_a_divergence_free_flow(dfsph):
     v = np.zeros((ps.n, 3))
     v[fluid, :2] = rng.normal(size=(fluid.sum(), 2))
     k = rng.normal(size=ps.n)
+    k = np.where(fluid | sim.scheme.free, k, 0.0)  # the solve's unknowns (every other stiffness is 0)
     m = ps.mass[fluid][0]
     work = float(np.sum(ps.mass[fluid, None] * v[fluid] * acc(k)[fluid]))
     assert work == pytest.approx(-m * float(k @ rate(v)), rel=1e-10)

@@ -17,14 +17,16 @@ rows (A + lambda diag on them, lambda 0.1-2, also as a pull towards the last ste
 that dam break to 0.75 s but brought the still tank's noise back to 5-15 %; taking only wall
 particles with at least 0.25-0.3 of a bulk particle's fluid coupling kept it too, with noise of
 1-6.5 % and stiffness spikes of +-6,000. So `wall_unknowns` is off by default: Akinci's walls
-and conjugate gradients, whose still tank is noisy (1.014 rho0 g H, 9.3 %). And each step costs
-12-20 iterations of two neighbour passes: the dam break at dp = 0.0175 m takes about 0.16-0.24 s
-a step on the shared 2-core host, against WCSPH's 1.4 ms, for 20 x fewer steps: no faster than
-WCSPH.
+and conjugate gradients, whose still tank is noisy (1.014 rho0 g H, 9.3 %). Each step costs
+about 21 iterations of two passes over the step's neighbour rows (solver_rows.py, listed once a
+step): the dam break at dp = 0.0175 m, 1.5 s, takes 1,846 steps and 37 s on 2 threads (front
+within 8.9 % RMS of Martin & Moyce; WCSPH 25,979 steps, 48 s, 11.7 %), but 14-23 fluid
+particles end deeper than the first wall layer (by up to 0.2 dp, at the far-wall impact and
+in the films running down the walls: held at kappa = 0 as free surface, Akinci's wall term,
+kappa_i alone, cannot push them out).
 It needs, before it is registered: wall unknowns chosen so that the system stays consistent at
 impacts (e.g. one unknown per wall contact instead of per wall particle, or the wall rows
-solved as inequalities), cheaper iterations (a per-step list of the pairs' V_j grad W_ij
-instead of the cell rows in every iteration), and the case options (density_error,
+solved as inequalities), fewer iterations a step, and the case options (density_error,
 divergence_error, min_iterations, max_iterations).
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
@@ -119,6 +121,7 @@ from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
 from .base import Scheme
+from .solver_rows import SolverRows
 from .wcsph import _vec3
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
@@ -183,175 +186,57 @@ def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag,
                      (x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap))
 
 
-@njit(inline="always")
-def _rate_begin(i, data):
-    x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
-    if not rows[i]:
-        out[i] = 0.0
-        return False, cells[i], 0.0, 0.0, 0.0, 0.0
-    return True, cells[i], x[i, 0], x[i, 1], x[i, 2], 0.0
-
-
-@njit(inline="always")
-def _rate_pair(i, j, r0, r1, r2, rr, data, dsum):
-    x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
-    if rr < tiny:
-        return dsum
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, dtag, h, avc, beta, nu, eta2_lap, gx, gy, gz, acc):
+    """The non-pressure acceleration of every fluid particle [m/s^2] over its neighbour rows
+    (solver_rows.py: w_ij = V_j (dW/dr) / r): gravity, Monaghan's artificial viscosity and the
+    laminar term of Morris et al. (1997), walls with their own velocity; 0 for walls. Returns
+    (max |a|^2, max mu) over the fluid."""
     dim = len(dtag)
-    vr = (v[i, 0] - v[j, 0]) * r0
-    if dim >= 2:
-        vr += (v[i, 1] - v[j, 1]) * r1
-    if dim >= 3:
-        vr += (v[i, 2] - v[j, 2]) * r2
-    return dsum + vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h) * vr
-
-
-@njit(inline="always")
-def _rate_end(i, data, dsum):
-    out = data[-1]
-    out[i] = dsum
-
-
-_rate_rows = cell_rows(_rate_begin, _rate_pair, _rate_end, fastmath=_FASTMATH)
-
-
-@njit(cache=True, parallel=True)
-def density_rate(x, v, rows, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
-    """D_i = sum_j V_j (v_i - v_j) . grad W_ij [1/s] for every particle i where the mask `rows` is
-    true (walls with their own velocity; 0 elsewhere): the rate of change of rho^ the velocities
-    v cause."""
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        _rate_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                   (x, v, rows, vol, cells, dtag, ktag, fac_g, inv_h, 1e-24 * r2max, out))
-
-
-@njit(inline="always")
-def _pacc_begin(i, data):
-    x, kind, vol, k, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
-    out[i, 0] = 0.0
-    out[i, 1] = 0.0
-    out[i, 2] = 0.0
-    return kind[i] == 0, cells[i], x[i, 0], x[i, 1], x[i, 2], (k[i], 0.0, 0.0, 0.0)
-
-
-@njit(inline="always")
-def _pacc_pair(i, j, r0, r1, r2, rr, data, acc):
-    x, kind, vol, k, cells, dtag, ktag, fac_g, inv_h, tiny, out = data
-    if rr < tiny:
-        return acc
-    ki, a0, a1, a2 = acc
-    f = (ki + k[j]) * vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
-    return ki, a0 - f * r0, a1 - f * r1, a2 - f * r2
-
-
-@njit(inline="always")
-def _pacc_end(i, data, acc):
-    dim = len(data[5])
-    out = data[-1]
-    out[i, 0] = acc[1]
-    if dim >= 2:
-        out[i, 1] = acc[2]
-    if dim >= 3:
-        out[i, 2] = acc[3]
-
-
-_pacc_rows = cell_rows(_pacc_begin, _pacc_pair, _pacc_end, fastmath=_FASTMATH)
-
-
-@njit(cache=True, parallel=True)
-def pressure_acceleration(x, kind, vol, k, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, out):
-    """a^p_i of eq. (1) [m/s^2] for the stiffnesses k, for every fluid particle (0 for walls)."""
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        _pacc_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                   (x, kind, vol, k, cells, dtag, ktag, fac_g, inv_h, 1e-24 * r2max, out))
-
-
-@njit(inline="always")
-def _force_begin(i, data):
-    x, v, kind, vol, rho_hat, cells, dtag, ktag, fac_g, inv_h, h, tiny, eta2, avc, beta, nu, eta2_lap, gx, gy, gz, \
-        acc, part = data
-    if kind[i] != 0:
-        acc[i, 0] = 0.0
-        acc[i, 1] = 0.0
-        acc[i, 2] = 0.0
-        return False, cells[i], 0.0, 0.0, 0.0, (0.0, 0.0, 0.0, 0.0, 0.0)
-    return True, cells[i], x[i, 0], x[i, 1], x[i, 2], (rho_hat[i], gx, gy, gz, part[1])
-
-
-@njit(inline="always")
-def _force_pair(i, j, r0, r1, r2, rr, data, sums):
-    x, v, kind, vol, rho_hat, cells, dtag, ktag, fac_g, inv_h, h, tiny, eta2, avc, beta, nu, eta2_lap, gx, gy, gz, \
-        acc, part = data
-    if rr < tiny:
-        return sums
-    ri, a0, a1, a2, mumax = sums
-    u0 = v[i, 0] - v[j, 0]
-    u1 = v[i, 1] - v[j, 1]
-    u2 = v[i, 2] - v[j, 2]
-    vr = u0 * r0 + u1 * r1 + u2 * r2
-    fab = fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)  # (dW/dr) / r, <= 0
-    rj = rho_hat[j] if kind[j] == 0 else 1.0
-    vj = vol[j]  # m_j / rho0
-    mu = h * min(vr, 0.0) / (rr + eta2)
-    if -mu > mumax:
-        mumax = -mu
-    # Monaghan's Pi_ij = (-alpha c0 mu + beta mu^2) / rho_ij; m_j / rho_ij = 2 V_j / (rho^_i + rho^_j)
-    s = -(2.0 * vj / (ri + rj)) * (-avc * mu + beta * mu * mu) * fab
-    a0 += s * r0
-    a1 += s * r1
-    a2 += s * r2
-    if nu > 0.0:  # Morris et al. (1997): m_j nu (rho_i + rho_j) / (rho_i rho_j) F_ij v_ij
-        lv = vj * nu * (ri + rj) / (ri * rj) * fab * rr / (rr + eta2_lap)
-        a0 += lv * u0
-        a1 += lv * u1
-        a2 += lv * u2
-    return ri, a0, a1, a2, mumax
-
-
-@njit(inline="always")
-def _force_end(i, data, sums):
-    """Writes i's acceleration; part (this call's rows): the largest |a|^2 and mu so far."""
-    x, v, kind, vol, rho_hat, cells, dtag, ktag, fac_g, inv_h, h, tiny, eta2, avc, beta, nu, eta2_lap, gx, gy, gz, \
-        acc, part = data
-    dim = len(dtag)
-    ri, a0, a1, a2, mumax = sums
-    acc[i, 0] = a0
-    acc[i, 1] = a1 if dim >= 2 else 0.0
-    acc[i, 2] = a2 if dim >= 3 else 0.0
-    aa = acc[i, 0] ** 2 + acc[i, 1] ** 2 + acc[i, 2] ** 2
-    if aa > part[0]:
-        part[0] = aa
-    part[1] = mumax
-
-
-_force_rows = cell_rows(_force_begin, _force_pair, _force_end, fastmath=_FASTMATH)
-
-
-@njit(cache=True, parallel=True)
-def explicit_forces(x, v, kind, vol, rho_hat, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, h, r2max, avc,
-                    beta, nu, eta2_lap, gx, gy, gz, acc, partial):
-    """The non-pressure acceleration of every fluid particle [m/s^2] (gravity, artificial and
-    laminar viscosity; walls with their own velocity); returns (max |a|^2, max mu) over them."""
-    n = x.shape[0]
-    n_chunks = (n + ROWS - 1) // ROWS
-    for chunk in prange(n_chunks):
-        lo = np.int64(chunk) * ROWS
-        part = partial[chunk]
-        part[0] = 0.0
-        part[1] = 0.0
-        _force_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                    (x, v, kind, vol, rho_hat, cells, dtag, ktag, fac_g, inv_h, h, 1e-24 * r2max, 0.01 * h * h, avc,
-                     beta, nu, eta2_lap, gx, gy, gz, acc, part))
-    a2 = 0.0
-    mu = 0.0
-    for c in range(n_chunks):
-        a2 = max(a2, partial[c, 0])
-        mu = max(mu, partial[c, 1])
-    return a2, mu
+    eta2 = 0.01 * h * h
+    a2_all = 0.0
+    mu_all = 0.0
+    for i in prange(x.shape[0]):
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        mumax = 0.0
+        if kind[i] == 0:
+            ri = rho_hat[i]
+            a0, a1, a2 = gx, gy, gz
+            for p in range(offs[i], offs[i + 1]):
+                j = nbrs[p]
+                r0 = x[i, 0] - x[j, 0]
+                r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
+                r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
+                u0 = v[i, 0] - v[j, 0]
+                u1 = v[i, 1] - v[j, 1]
+                u2 = v[i, 2] - v[j, 2]
+                rr = r0 * r0 + r1 * r1 + r2 * r2
+                vr = u0 * r0 + u1 * r1 + u2 * r2
+                rj = rho_hat[j] if kind[j] == 0 else 1.0
+                mu = h * min(vr, 0.0) / (rr + eta2)
+                mumax = max(mumax, -mu)
+                # Monaghan's Pi_ij = (-alpha c0 mu + beta mu^2) / rho_ij; m_j / rho_ij = 2 V_j / (rho^_i + rho^_j)
+                s = -(2.0 / (ri + rj)) * (-avc * mu + beta * mu * mu) * w[p]
+                a0 += s * r0
+                a1 += s * r1
+                a2 += s * r2
+                if nu > 0.0:  # Morris et al. (1997): m_j nu (rho_i + rho_j) / (rho_i rho_j) F_ij v_ij
+                    lv = nu * (ri + rj) / (ri * rj) * w[p] * rr / (rr + eta2_lap)
+                    a0 += lv * u0
+                    a1 += lv * u1
+                    a2 += lv * u2
+            if dim < 2:
+                a1 = 0.0
+            if dim < 3:
+                a2 = 0.0
+        acc[i, 0] = a0
+        acc[i, 1] = a1
+        acc[i, 2] = a2
+        a2_all = max(a2_all, a0 * a0 + a1 * a1 + a2 * a2)
+        mu_all = max(mu_all, mumax)
+    return a2_all, mu_all
 
 
 @njit(cache=True, parallel=True)
@@ -493,6 +378,7 @@ class DFSPH(Scheme):
         self._n = -1
         self._volumes_at = None  # the particle count the wall volumes were last computed for (None: not yet)
         self._dt = None  # the last step's dt [s] (the divergence solve's)
+        self.rows = SolverRows()
         self.min_neighbours = 0
         self.lattice_sum = 1.0
         self.bulk_coupling = 0.0
@@ -592,8 +478,6 @@ class DFSPH(Scheme):
             self.acc_p = np.zeros((n, 3))
             self.acc = np.zeros((n, 3))
             self.p = np.zeros(n)
-            self.partial = np.zeros((n + ROWS - 1) // ROWS + 1)
-            self.partial2 = np.zeros(((n + ROWS - 1) // ROWS + 1, 2))
             self._n = n
 
     def _prepare(self, system) -> None:
@@ -617,6 +501,9 @@ class DFSPH(Scheme):
                    & (self.rho_hat >= FULL_DENSITY))
         self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
+        # every iteration of this step's solves reads the neighbours and weights listed here
+        self.rows.build(ps.x, fluid | self.free, self.n_nb, self.vol, system.cell_list, self._dtag, self._ktag,
+                        self._fac_g, h, r2)
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
         """One solver's preconditioned conjugate residuals for the stiffnesses kappa of eq. (1)
@@ -629,15 +516,12 @@ class DFSPH(Scheme):
         A z and a^p(z)). Then v += dt a^p(kappa). Returns (iterations, mean |residual| reached,
         converged): the residual is the compression left, a fraction of rho0."""
         ps = system.particles
-        cells, start, nx, ny, dim, reach = system.cell_list.args
         kappa = ps.kappa_v if divergence else ps.kappa
         tol = self.divergence_error if divergence else self.density_error
         least = 1 if divergence else self.min_iterations
-        h, r2 = self.h, self.radius**2
-        args = (cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / h, r2)
+        rows, dtag = self.rows, self._dtag
         free = self.free
-        d = self.d
-        density_rate(ps.x, ps.v, free, self.vol, *args, d)
+        d = rows.density_rate(ps.x, ps.v, free, dtag, self.d)
         if divergence:  # the rate of compression, both ways: the velocities become divergence-free
             b = dt * d
         else:  # the compression: both ways where the support is complete, else only compression
@@ -647,8 +531,8 @@ class DFSPH(Scheme):
         acc = self.acc_p
 
         def apply(k, out):  # A k, and a^p(k) into acc
-            pressure_acceleration(ps.x, ps.kind, self.vol, k, *args, acc)
-            density_rate(ps.x, acc, free, self.vol, *args, out)
+            rows.pressure_acceleration(ps.x, ps.kind, k, dtag, acc)
+            rows.density_rate(ps.x, acc, free, dtag, out)
             out *= -dt * dt
             out[~free] = 0.0
             return out
@@ -737,14 +621,13 @@ class DFSPH(Scheme):
     def step(self, system, t: float, dt_max: float) -> float:
         ps = system.particles
         self._prepare(system)
-        cells, start, nx, ny, dim, reach = system.cell_list.args
         h = self.h
         if self._dt is None:  # the first step: the divergence solve takes the step the speeds and gravity allow
             self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0, dt_max)
         self.divergence_stats.add(*self._solve(system, self._dt, True))
-        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.vol, self.rho_hat, cells, start, nx, ny, self._dtag, reach,
-                                 self._ktag, self._fac_g, 1.0 / h, h, self.radius**2, self.alpha_av * self.c0,
-                                 self.beta, self.nu, 1e-6 * h * h, *self.gravity, self.acc, self.partial2)
+        r = self.rows
+        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, self._dtag, h,
+                                 self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h, *self.gravity, self.acc)
         dt = self._limit(_fluid_speed(ps.v, ps.kind), a2, mu, dt_max)
         _add_fluid(ps.v, self.acc, ps.kind, dt)
         self.density_stats.add(*self._solve(system, dt, False))

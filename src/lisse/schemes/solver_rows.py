@@ -1,0 +1,151 @@
+"""The pressure solves' neighbour rows: each particle's neighbours within the support and their
+gradient weights, listed once a step and read by every iteration of the step's solves.
+
+An incompressible step (schemes/dfsph.py) solves for the stiffnesses kappa at fixed positions:
+each iteration applies the pressure acceleration and then the density's rate of it, two passes
+over every pair, 30 to 60 passes a step, all at the same positions. Row i of the list holds the
+neighbours j != i with |x_i - x_j| < the support (both directions of each pair, so that a pass
+over the rows gathers and never scatters: every thread writes only its own rows, and the sums
+come in the cell rows' order, the same for any number of threads), and each neighbour's weight
+
+  w_ij = V_j (dW/dr)(r_ij) / r_ij   [1/m^(d+2) m^d = 1/m^2]
+
+so that V_j grad_i W_ij = w_ij (x_i - x_j): a pass reads j, w_ij and x_j, with no search, no
+rejected candidate and no kernel evaluation. Rows are listed where `listed` says (the fluid's;
+the wall particles' too where they are unknowns of the solve); other rows are empty.
+
+Why: over cell rows a 2D pass tests about 2.9 times the particles within the support (3 x 3
+cells of the support's size) and evaluates the kernel at each neighbour. Measured on the dam
+break at dp = 0.0175 m (8,055 particles, the first 0.3 s, warm caches, 2-core host): a pass of
+the solve took 1.32-1.41 ms over cell rows and 0.21-0.22 ms over these rows, their build 1.27
+ms a step (one cell-row pass); whole steps over the first 0.2 s, old and new code alternated,
+three repeats: 4.03 x faster on 1 thread (157/39.5, 156/37.0, 144/35.7 ms a step), 3.11 x on 2
+threads (96.0/31.8, 90.9/25.0, 104.7/33.7 ms). The explicit forces (viscosity) read the rows
+too: 1.7 ms a step over cell rows, 0.68 ms over the rows. Storage: 12 bytes a
+listed pair (an int32 index and a float64 weight): with h = 1.5 dp, about 28 neighbours a
+particle in 2D (340 bytes) and 113 in 3D (1.36 kB), built anew every step (the steps of an
+incompressible scheme move particles by up to cfl h, more than a Verlet list's skin).
+
+Units: SI (x [m], w [1/m^2], kappa [m^2/s^2], v [m/s]).
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..kernels.dispatch import shape_dfq
+from ..row_ranges import ROWS
+from ..neighbours.traversal import cell_rows, end_none
+
+_FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
+
+
+@njit(inline="always")
+def _fill_begin(i, data):
+    x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, tiny = data
+    return listed[i], cells[i], x[i, 0], x[i, 1], x[i, 2], offs[i]
+
+
+@njit(inline="always")
+def _fill_pair(i, j, r0, r1, r2, rr, data, k):
+    x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, tiny = data
+    if rr < tiny or k >= offs[i + 1]:  # the particle itself (or one at its position); a full row
+        return k
+    nbrs[k] = j
+    w[k] = vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
+    return k + 1
+
+
+_fill_rows = cell_rows(_fill_begin, _fill_pair, end_none, fastmath=_FASTMATH)
+
+
+@njit(cache=True, parallel=True)
+def _fill(x, listed, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, offs, nbrs, w):
+    n = x.shape[0]
+    for chunk in prange((n + ROWS - 1) // ROWS):
+        lo = np.int64(chunk) * ROWS
+        _fill_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
+                   (x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, 1e-24 * r2max))
+
+
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def pressure_acceleration(x, kind, k, offs, nbrs, w, dtag, out):
+    """a^p_i = -sum_j (k_i + k_j) w_ij (x_i - x_j) [m/s^2] over row i, for every fluid particle
+    (0 for walls): the pressure acceleration of the stiffnesses k [m^2/s^2] (dfsph.py, eq. 1)."""
+    dim = len(dtag)
+    for i in prange(x.shape[0]):
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        if kind[i] == 0:
+            ki = k[i]
+            for p in range(offs[i], offs[i + 1]):
+                j = nbrs[p]
+                f = (ki + k[j]) * w[p]
+                a0 -= f * (x[i, 0] - x[j, 0])
+                if dim >= 2:
+                    a1 -= f * (x[i, 1] - x[j, 1])
+                if dim >= 3:
+                    a2 -= f * (x[i, 2] - x[j, 2])
+        out[i, 0] = a0
+        out[i, 1] = a1
+        out[i, 2] = a2
+
+
+@njit(cache=True, parallel=True, fastmath=_FASTMATH)
+def density_rate(x, v, rows, offs, nbrs, w, dtag, out):
+    """D_i = sum_j w_ij (v_i - v_j) . (x_i - x_j) [1/s] over row i, for every particle where the
+    mask `rows` is true (0 elsewhere): the rate of change of rho^ / rho0 the velocities v cause."""
+    dim = len(dtag)
+    for i in prange(x.shape[0]):
+        s = 0.0
+        if rows[i]:
+            for p in range(offs[i], offs[i + 1]):
+                j = nbrs[p]
+                vr = (v[i, 0] - v[j, 0]) * (x[i, 0] - x[j, 0])
+                if dim >= 2:
+                    vr += (v[i, 1] - v[j, 1]) * (x[i, 1] - x[j, 1])
+                if dim >= 3:
+                    vr += (v[i, 2] - v[j, 2]) * (x[i, 2] - x[j, 2])
+                s += w[p] * vr
+        out[i] = s
+
+
+class SolverRows:
+    """The rows of one particle set at its current positions: `build`, then the two passes."""
+
+    def __init__(self):
+        self.offs = np.zeros(1, dtype=np.int64)
+        self.nbrs = np.zeros(0, dtype=np.int32)
+        self.w = np.zeros(0)
+
+    @property
+    def pairs(self) -> int:
+        return int(self.offs[-1])
+
+    @property
+    def nbytes(self) -> int:
+        return self.offs.nbytes + self.nbrs.nbytes + self.w.nbytes
+
+    def build(self, x, listed, counts, vol, cell_list, dtag, ktag, fac_g: float, h: float, r2max: float) -> None:
+        """List the rows where `listed`, with counts[i] neighbours in row i (self excluded; the
+        density pass's count over the same support), their weights from the volumes vol [m^d]."""
+        n = x.shape[0]
+        if self.offs.shape[0] != n + 1:
+            self.offs = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.where(listed, counts, 0), out=self.offs[1:])
+        total = int(self.offs[-1])
+        if self.nbrs.shape[0] < total or self.nbrs.shape[0] > 2 * total + 1024:  # room to grow, given back if far too much
+            self.nbrs = np.empty(int(1.1 * total) + 1024, dtype=np.int32)
+            self.w = np.empty(self.nbrs.shape[0])
+        cells, start, nx, ny, dim, reach = cell_list.args
+        _fill(x, listed, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, 1.0 / h, r2max, self.offs, self.nbrs,
+              self.w)
+
+    def pressure_acceleration(self, x, kind, k, dtag, out) -> np.ndarray:
+        pressure_acceleration(x, kind, k, self.offs, self.nbrs, self.w, dtag, out)
+        return out
+
+    def density_rate(self, x, v, rows, dtag, out) -> np.ndarray:
+        density_rate(x, v, rows, self.offs, self.nbrs, self.w, dtag, out)
+        return out
