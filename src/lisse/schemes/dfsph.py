@@ -89,8 +89,21 @@ did not hold still water: the relaxed ones took 100 iterations a step in a 41-pa
 tank, the unrelaxed ones diverge with this kernel's 28 neighbours a particle.) The density solve
 starts from the last step's kappa, its negative part removed (started from its own result each
 step, the least converged smooth mode of A grew into -700 m^2/s^2 of tension in the dam break),
-at t = 0 from the hydrostatic column of the blocks that start hydrostatic; the divergence solve
-starts from 0.
+at t = 0 from the hydrostatic column of the blocks that start hydrostatic, and scaled by the
+s = max(x0.b / x0.A x0, 0), the multiple of x0 with the least error in A's energy norm, which
+costs nothing (A x0 is the first residual's product). (The multiple with the least residual
+instead, (A x0).b / |A x0|^2, took 0.6 % off the still tank's floor pressure: the smooth mode
+that carries the hydrostatic pressure barely shows in the residual, so the solve never put
+it back.) With Akinci's walls the still tank is no worse for it (dp = 1/41 m, 10 s: floor gauge
+over [9, 10] s 1.0058 rho0 g H, 9.1 % noise, against 1.014 and 9.3 %; mean scale 0.93). With
+the wall unknowns the warm start is taken whole: scaled (mean scale 0.993) the tank's noise
+went from 0.76 to 1.42 %, the smooth mode again: A's energy norm weighs it little. Why: the last step's kappa holds, besides
+the smooth pressure that carries over, the correction of that step's own density error,
+(rho^ - 1) / dt^2 times a few dp^2, which the next step does not need; on the dam break at dp =
+0.0175 m (1.5 s) the unscaled warm start took 19.8 density iterations a step, a cold start 9.9
+(but 2,699 steps against about 1,900 and a particle escaped: the less converged solves leave
+faster splashes), fixed scales of 0.5 and 0.25 took 13.0 and 11.7, and this scale 11.3 (1,877
+steps, 23.6 s against 34.9 s). The divergence solve starts from 0.
 
 One step (SPlisHSPlasH's order, one neighbour search a step): sort, densities and alpha at
 x^n; the divergence solve on v^n; the explicit forces a^n (gravity, Monaghan's artificial
@@ -321,6 +334,7 @@ class SolveStats:
     unconverged: int = 0  # steps that reached max_iterations above the tolerance
     last_error: float = 0.0
     worst_error: float = 0.0  # the largest mean error a solve ended with
+    warm_total: float = 0.0  # the sum of the warm starts' scales (the density solve's)
 
     def add(self, iterations: int, error: float, converged: bool) -> None:
         self.steps += 1
@@ -333,7 +347,8 @@ class SolveStats:
     def numbers(self, prefix: str) -> dict:
         return {f"{prefix}_iterations_mean": self.iterations / self.steps if self.steps else 0.0,
                 f"{prefix}_iterations_max": self.most, f"{prefix}_unconverged_steps": self.unconverged,
-                f"{prefix}_error_max": self.worst_error}
+                f"{prefix}_error_max": self.worst_error,
+                f"{prefix}_warm_scale_mean": self.warm_total / self.steps if self.steps else 0.0}
 
 
 @dataclass
@@ -543,7 +558,15 @@ class DFSPH(Scheme):
         else:  # the density solve from the last step's kappa, without tension: see the module's docstring
             np.maximum(x, 0.0, out=x)
         x[~free] = 0.0
-        r = b - apply(x, self.q)
+        ax = apply(x, self.q)
+        if not divergence and not self.wall_unknowns:  # the best multiple of the warm start (module docstring)
+            den = float(x @ ax)
+            s = max(float(x @ b) / den, 0.0) if den > 0.0 else 0.0
+            x *= s
+            ax *= s
+            acc *= s
+            self.density_stats.warm_total += s
+        r = b - ax
         a_total = acc.copy()  # a^p(x), kept up to date with x
         m = self.alpha * (1.0 / (dt * dt))
         n = self._n_fluid
