@@ -5,29 +5,28 @@ velocities divergence-free, one removing the density error they would cause.
 
 Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
 its own runs). What holds (docs/results.md, "Incompressible SPH"): with `wall_unknowns`, still
-water in balance (the hydrostatic tank's floor gauge 1.0032 rho0 g H at t in [9, 10] s with 0.76
-% of noise at the default tolerance, 0.08 % at density_error = 1e-5 with 66 iterations a step;
-850 steps for 10 s against about 85,000); with the default Akinci walls, the coarse dam break's
-front (dp = 0.05 m) within 12 % of Martin & Moyce. What does not: with `wall_unknowns`, at dp =
-0.035 m the dam break blows up at t = 0.72 s, when the surge hits the far wall: there a few
-fluid particles touch many wall unknowns, more rows than the fluid's velocities can satisfy, so
-the solve's matrix is singular and its target inconsistent, and the stiffnesses of a fluid
-particle and of the wall beside it grow to +-10^7 m^2/s^2 of opposite signs. Softening the wall
-rows (A + lambda diag on them, lambda 0.1-2, also as a pull towards the last step's values) kept
-that dam break to 0.75 s but brought the still tank's noise back to 5-15 %; taking only wall
-particles with at least 0.25-0.3 of a bulk particle's fluid coupling kept it too, with noise of
-1-6.5 % and stiffness spikes of +-6,000. So `wall_unknowns` is off by default: Akinci's walls
-and conjugate gradients, whose still tank is noisy (1.014 rho0 g H, 9.3 %). Each step costs
-about 21 iterations of two passes over the step's neighbour rows (solver_rows.py, listed once a
-step): the dam break at dp = 0.0175 m, 1.5 s, takes 1,846 steps and 37 s on 2 threads (front
-within 8.9 % RMS of Martin & Moyce; WCSPH 25,979 steps, 48 s, 11.7 %), but 14-23 fluid
-particles end deeper than the first wall layer (by up to 0.2 dp, at the far-wall impact and
-in the films running down the walls: held at kappa = 0 as free surface, Akinci's wall term,
-kappa_i alone, cannot push them out).
+water in balance (the hydrostatic tank's floor gauge 1.0037 rho0 g H at t in [9, 10] s with 0.30
+% of noise at the default tolerance, 19.5 iterations a step, 849 steps for 10 s against about
+85,000); with the default Akinci walls, the dam break (dp = 0.0175 m, 1.5 s, 2 threads) in about
+1,900 steps, 11 density iterations a step and 24 s against WCSPH's 25,979 steps and 48 s, its
+front within 9.0 % RMS of Martin & Moyce (WCSPH 11.7 %). What does not: with `wall_unknowns`,
+at dp = 0.035 m the dam break blows up at t = 0.72 s, when the surge hits the far wall: there a
+few fluid particles touch many wall unknowns, more rows than the fluid's velocities can
+satisfy, so the solve's matrix is singular and its target inconsistent, and the stiffnesses of
+a fluid particle and of the wall beside it grow to +-10^7 m^2/s^2 of opposite signs. Softening
+the wall rows (A + lambda diag on them, lambda 0.1-2, also as a pull towards the last step's
+values) kept that dam break to 0.75 s but brought the still tank's noise back to 5-15 %; taking
+only wall particles with at least 0.25-0.3 of a bulk particle's fluid coupling kept it too,
+with noise of 1-6.5 % and stiffness spikes of +-6,000; wall stiffnesses extrapolated from the
+fluid inside the solve (Galerkin, BiCGStab, GMRES) are in docs/results.md. So `wall_unknowns`
+is off by default: Akinci's walls and conjugate gradients, whose still tank is noisy (1.006
+rho0 g H, 9.1 %), and where 14-23 particles of the dam break end deeper than the first wall
+layer (by up to 0.2 dp, where the surge runs up and down the far wall, at up to 335 kPa:
+Akinci's wall term, kappa_i alone, pushes no harder than the particle's own stiffness).
 It needs, before it is registered: wall unknowns chosen so that the system stays consistent at
 impacts (e.g. one unknown per wall contact instead of per wall particle, or the wall rows
-solved as inequalities), fewer iterations a step, and the case options (density_error,
-divergence_error, min_iterations, max_iterations).
+solved as inequalities), and the case options (density_error, divergence_error,
+min_iterations, max_iterations).
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
