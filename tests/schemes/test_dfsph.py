@@ -1,9 +1,10 @@
 """The incompressible scheme (schemes/dfsph.py, not registered yet: each test registers it for
-itself): rest density of the starting lattice, the
-pressure force as the adjoint of the density's rate (no work on a divergence-free flow), the
-solve's matrix symmetric and positive with the wall particles' rows, the density prediction of
-second order, one solve to its tolerance on a still column, still water in balance, a coarse dam
-break against Martin & Moyce, and an exact resume."""
+itself): the step's neighbour rows against the sums over every pair, rest density of the
+starting lattice, the pressure force as the adjoint of the density's rate (no work on a
+divergence-free flow) and equal and opposite with the walls (momentum), the solve's matrix
+symmetric and positive with the wall particles' rows, the density prediction of second order,
+one solve to its tolerance on a still column, still water in balance, a coarse dam break
+against Martin & Moyce, and an exact resume."""
 import numpy as np
 import pytest
 
@@ -100,6 +101,27 @@ def test_the_pressure_force_does_no_work_on_a_divergence_free_flow(dfsph):
     m = ps.mass[fluid][0]
     work = float(np.sum(ps.mass[fluid, None] * v[fluid] * acc(k)[fluid]))
     assert work == pytest.approx(-m * float(k @ rate(v)), rel=1e-10)
+
+
+def test_the_pressure_conserves_momentum_with_the_walls(dfsph):
+    """Between fluid particles the pressure force is equal and opposite (m_i V_j = m_j V_i), so
+    the fluid's total pressure force is what the walls receive, with the sign turned: the wall
+    load the gauges read (DFSPH.wall_forces) balances sum_i m_i a^p_i to rounding, for any
+    stiffnesses of the fluid and of the wall unknowns."""
+    sim = _prepared(dp=0.05)
+    sc, sy = sim.scheme, sim.system
+    ps, acc, rate = _operators(sim)
+    fluid = ps.kind == 0
+    rng = np.random.default_rng(5)
+    ps.kappa[:] = np.where(fluid | sc.free, rng.normal(size=ps.n), 0.0)
+    ps.kappa_v[:] = np.where(fluid | sc.free, rng.normal(scale=0.1, size=ps.n), 0.0)
+    on_fluid = (ps.mass[fluid, None] * acc(ps.kappa + ps.kappa_v)[fluid]).sum(axis=0)
+    walls = np.flatnonzero(~fluid)
+    load = np.zeros((walls.size, 3))
+    sc.wall_forces(ps, sy.cell_list, walls, None, load)
+    scale = np.abs(ps.mass[fluid, None] * acc(ps.kappa + ps.kappa_v)[fluid]).sum()
+    assert np.abs(on_fluid + load.sum(axis=0)).max() < 1e-12 * scale
+    assert np.abs(on_fluid[:2]).max() > 1e-3 * scale  # the walls do take a load: the test can fail
 
 
 def test_the_solve_matrix_is_symmetric_and_positive(dfsph):
