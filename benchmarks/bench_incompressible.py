@@ -25,6 +25,7 @@ import subprocess
 import sys
 
 import numpy as np
+from paired_ab import _value  # a --set value: JSON, or else the text itself (the script's folder is on the path)
 
 CHILD = r"""
 import json, sys, time
@@ -87,13 +88,6 @@ if hasattr(sim.scheme, "summary_numbers"):
     out.update({k: v for k, v in sim.scheme.summary_numbers().items() if k.endswith(("mean", "max", "steps"))})
 print(json.dumps(out), flush=True)
 """
-
-
-def _value(text: str):
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError:
-        return text
 
 
 def main(argv=None) -> int:

@@ -7,9 +7,10 @@ Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py r
 its own runs). What holds (docs/results.md, "Incompressible SPH"): with `wall_unknowns`, still
 water in balance (the hydrostatic tank's floor gauge 1.0037 rho0 g H at t in [9, 10] s with 0.30
 % of noise at the default tolerance, 19.5 iterations a step, 849 steps for 10 s against about
-85,000); with the default Akinci walls, the dam break (dp = 0.0175 m, 1.5 s, 2 threads) in about
-1,900 steps, 11 density iterations a step and 24 s against WCSPH's 25,979 steps and 48 s, its
-front within 9.0 % RMS of Martin & Moyce (WCSPH 11.7 %). What does not: with `wall_unknowns`,
+85,000); with the default Akinci walls, the dam break (dp = 0.0175 m, 1.5 s, 2 threads) in 1,877
+steps, 11.3 density iterations a step and 29.6 s against WCSPH's 25,979 steps and 48.0 s
+(paired: benchmarks/bench_incompressible.py; 0.57 x on 1 thread), its front within 9.0 % RMS of
+Martin & Moyce (WCSPH 11.7 %). What does not: with `wall_unknowns`,
 at dp = 0.035 m the dam break blows up at t = 0.72 s, when the surge hits the far wall: there a
 few fluid particles touch many wall unknowns, more rows than the fluid's velocities can
 satisfy, so the solve's matrix is singular and its target inconsistent, and the stiffnesses of
