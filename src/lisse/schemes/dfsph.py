@@ -261,6 +261,25 @@ def _add_fluid(y, z, kind, dt):
                 y[i, d] += dt * z[i, d]
 
 
+@njit(cache=True, parallel=True)
+def _cg_step(a, p, q, acc, m, x, a_total, r, z):
+    """One conjugate-gradient update in one pass, each element as NumPy's separate operations
+    would give it: x += a p, a_total += a acc, r -= a q, z = m r."""
+    for i in prange(x.shape[0]):
+        x[i] += a * p[i]
+        for d in range(3):
+            a_total[i, d] += a * acc[i, d]
+        r[i] -= a * q[i]
+        z[i] = m[i] * r[i]
+
+
+@njit(cache=True, parallel=True)
+def _cg_direction(beta, z, p):
+    """p = beta p + z, as NumPy's p *= beta; p += z gives it."""
+    for i in prange(p.shape[0]):
+        p[i] = p[i] * beta + z[i]
+
+
 @njit(cache=True)
 def _fluid_speed(v, kind):
     s = 0.0
@@ -558,7 +577,12 @@ class DFSPH(Scheme):
         else:  # the density solve from the last step's kappa, without tension: see the module's docstring
             np.maximum(x, 0.0, out=x)
         x[~free] = 0.0
-        ax = apply(x, self.q)
+        if divergence:  # A 0 = 0: no product needed
+            ax = self.q
+            ax[:] = 0.0
+            acc[:] = 0.0
+        else:
+            ax = apply(x, self.q)
         if not divergence and not self.wall_unknowns:  # the best multiple of the warm start (module docstring)
             den = float(x @ ax)
             s = max(float(x @ b) / den, 0.0) if den > 0.0 else 0.0
@@ -628,14 +652,10 @@ class DFSPH(Scheme):
             if not pq > 0.0:
                 break
             a = rz / pq
-            x += a * p
-            a_total += a * acc
-            r -= a * q
+            _cg_step(a, p, q, acc, m, x, a_total, r, z)
             err = float(np.abs(r).sum()) / n
-            z = m * r
             rz_new = float(r @ z)
-            p *= rz_new / rz
-            p += z
+            _cg_direction(rz_new / rz, z, p)
             rz = rz_new
             it += 1
         return it, err
