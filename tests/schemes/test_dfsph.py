@@ -153,6 +153,54 @@ def test_the_solve_matrix_is_symmetric_and_positive(dfsph):
         assert A(e)[i] == pytest.approx(1.0 / sim.scheme.alpha[i], rel=1e-10)
 
 
+def test_the_mirrored_walls_keep_the_matrix_symmetric_and_conserve_momentum(dfsph):
+    """Mirrored walls (the default): a wall neighbour counts twice in both operators, so A stays
+    symmetric and positive, its diagonal the inverse of alpha (in the bulk, on the floor, in a
+    corner); the walls' hydrostatic offset is a fixed force, and the wall load balances the
+    fluid's pressure force plus that offset to rounding."""
+    sim = _prepared(dp=0.05, wall_unknowns=False)
+    sc, sy = sim.scheme, sim.system
+    ps, acc, rate = _operators(sim)
+    fluid = ps.kind == 0
+    free = sc.free
+    assert sc._mirror == 2.0 and not (free & ~fluid).any()
+
+    def A(k):
+        return np.where(free, -rate(acc(np.where(free, k, 0.0))), 0.0)
+
+    rng = np.random.default_rng(6)
+    u, w = (np.where(free, rng.normal(size=ps.n), 0.0) for _ in range(2))
+    assert u @ A(w) == pytest.approx(w @ A(u), rel=1e-10)
+    assert all(z @ A(z) > 0 for z in (np.where(free, rng.normal(size=ps.n), 0.0) for _ in range(3)))
+    x, y = ps.x[:, 0], ps.x[:, 1]
+    for where in ((np.abs(x - 0.5) < 0.03) & (np.abs(y - 0.5) < 0.03), (np.abs(x - 0.5) < 0.03) & (y < 0.03),
+                  (x < 0.03) & (y < 0.03)):
+        i = int(np.flatnonzero(fluid & where)[0])
+        e = np.zeros(ps.n)
+        e[i] = 1.0
+        assert A(e)[i] == pytest.approx(1.0 / sc.alpha[i], rel=1e-10)
+    # momentum: the fluid's pressure force and the walls' offset (explicit_forces with and
+    # without it, at rest and without viscosity) against the wall load
+    from lisse.schemes.dfsph import explicit_forces
+
+    def offset():
+        r = sc.rows
+        out = [np.zeros((ps.n, 3)), np.zeros((ps.n, 3))]
+        for hydro, a in zip((True, False), out):
+            explicit_forces(ps.x, np.zeros((ps.n, 3)), ps.kind, sc.rho_hat, r.offs, r.nbrs, r.w, sc.own_volume,
+                            sc._dtag, sc.h, 0.0, 0.0, 0.0, 1e-6 * sc.h**2, *sc.gravity, hydro, a)
+        return out[0] - out[1]
+
+    ps.kappa[:] = np.where(free, rng.normal(size=ps.n), 0.0)
+    ps.kappa_v[:] = 0.0
+    force = ps.mass[fluid, None] * (acc(ps.kappa)[fluid] + offset()[fluid])
+    walls = np.flatnonzero(~fluid)
+    load = np.zeros((walls.size, 3))
+    sc.wall_forces(ps, sy.cell_list, walls, None, load)
+    assert np.abs(force.sum(axis=0) + load.sum(axis=0)).max() < 1e-12 * np.abs(force).sum()
+    assert np.abs(offset()[fluid]).max() > 0.1  # the offset does act beside the walls
+
+
 def test_the_density_prediction_is_of_second_order(dfsph):
     """rho^ + dt D(v) against the density summed after moving the fluid by dt v: the error falls
     about 4x when dt halves."""
@@ -194,15 +242,16 @@ def test_one_solve_reaches_its_tolerance_on_a_still_column(dfsph):
     assert predicted[sc.free].max() < 10 * sc.density_error
 
 
-def test_still_water_stays_in_balance(dfsph, tmp_path):
-    """The hydrostatic tank at dp = 0.05 m (400 fluid particles), 3 s: the floor gauge within
-    0.5 % of rho0 g H over [2, 3] s and its standard deviation there below 2 % (the noise the
-    default density tolerance of 0.01 % leaves: 1.1 % here, 0.7 % at the case's dp = 1/41 m; 9.3 %
-    before the wall particles had stiffnesses of their own), the water at rest, every solve
-    converged, and at least 20 x fewer steps than WCSPH's acoustic step would take."""
+@pytest.mark.parametrize("walls", ["mirrored", "unknowns"])
+def test_still_water_stays_in_balance(dfsph, tmp_path, walls):
+    """The hydrostatic tank at dp = 0.05 m (400 fluid particles), 3 s, with the mirrored walls
+    (the default) and with the wall unknowns: the floor gauge within 0.5 % of rho0 g H over
+    [2, 3] s and its standard deviation there below 2 % (Akinci's wall term alone left 9 % at
+    the case's dp = 1/41 m), the water at rest, every solve converged, and at least 20 x fewer
+    steps than WCSPH's acoustic step would take."""
     case = lisse.builtin_case("hydrostatic", scheme="dfsph", dp=0.05, t_end=3.0, frames=1)
     sim = lisse.Simulation(case)
-    sim.scheme.wall_unknowns = True
+    sim.scheme.wall_unknowns = walls == "unknowns"
     res = sim.run(tmp_path / "run")
     run = lisse.load_run(tmp_path / "run")
     t, p = run.probes["t"], run.probes["bottom"]

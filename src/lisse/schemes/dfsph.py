@@ -147,7 +147,7 @@ WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours'
 
 @njit(inline="always")
 def _factor_begin(i, data):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
     # sums: rho^ / fac_w, V_j grad W_ij over fluid (g) and wall (w) neighbours, sum of |V_j grad W_ij|^2
     # over fluid ones, the neighbour count; wall particles only where they are unknowns (walls)
     return kind[i] == 0 or walls, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
@@ -155,7 +155,7 @@ def _factor_begin(i, data):
 
 @njit(inline="always")
 def _factor_pair(i, j, r0, r1, r2, rr, data, acc):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
     kcode = len(ktag) - 1
     s, g0, g1, g2, w0, w1, w2, s2, nn = acc
     q = rr**0.5 * inv_h
@@ -170,14 +170,16 @@ def _factor_pair(i, j, r0, r1, r2, rr, data, acc):
 
 @njit(inline="always")
 def _factor_end(i, data, acc):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap = data
+    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
     s, g0, g1, g2, w0, w1, w2, s2, nn = acc
     rho_hat[i] = s * fac_w
     # i's own stiffness moves i by -dt k_i (g + w) (eq. 1) and its fluid neighbours by
     # dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
     cut = (g0 + w0) ** 2 + (g1 + w1) ** 2 + (g2 + w2) ** 2  # |sum_j V_j grad W_ij|^2: 0 in a full support
+    # (with mirrored walls the solve's operators count each wall neighbour `mirror` times)
+    own = (g0 + mirror * w0) ** 2 + (g1 + mirror * w1) ** 2 + (g2 + mirror * w2) ** 2
     # a wall particle does not move: its own stiffness moves only its fluid neighbours
-    den = cut + s2 if kind[i] == 0 else s2
+    den = own + s2 if kind[i] == 0 else s2
     alpha[i] = 1.0 / den if den * r2max > 1e-9 else 0.0
     n_nb[i] = nn
     gap[i] = cut**0.5 / inv_h
@@ -188,7 +190,7 @@ _factor_rows = cell_rows(_factor_begin, _factor_pair, _factor_end, fastmath=_FAS
 
 @njit(cache=True, parallel=True)
 def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat,
-                   alpha, n_nb, gap):
+                   alpha, n_nb, gap, mirror):
     """For every fluid particle (and every wall particle where `walls`): rho^ = sum_j V_j W_ij
     (self included), the DFSPH factor alpha [m^2] and its number of neighbours (self excluded);
     the other wall particles keep what they held (wall_unknowns off: nothing reads them)."""
@@ -196,15 +198,17 @@ def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag,
     for chunk in prange((n + ROWS - 1) // ROWS):
         lo = np.int64(chunk) * ROWS
         _factor_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                     (x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap))
+                     (x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror))
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, dtag, h, avc, beta, nu, eta2_lap, gx, gy, gz, acc):
+def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, own, dtag, h, avc, beta, nu, eta2_lap, gx, gy, gz, hydro,
+                    acc):
     """The non-pressure acceleration of every fluid particle [m/s^2] over its neighbour rows
-    (solver_rows.py: w_ij = V_j (dW/dr) / r): gravity, Monaghan's artificial viscosity and the
-    laminar term of Morris et al. (1997), walls with their own velocity; 0 for walls. Returns
-    (max |a|^2, max mu) over the fluid."""
+    (solver_rows.py: w_ij = V_j (dW/dr) / r, times own_j = V_j / the solve's volume, so that a
+    mirrored wall counts once here): gravity, Monaghan's artificial viscosity and the laminar
+    term of Morris et al. (1997), walls with their own velocity; 0 for walls. Returns (max |a|^2,
+    max mu) over the fluid."""
     dim = len(dtag)
     eta2 = 0.01 * h * h
     a2_all = 0.0
@@ -219,6 +223,7 @@ def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, dtag, h, avc, beta, nu, 
             a0, a1, a2 = gx, gy, gz
             for p in range(offs[i], offs[i + 1]):
                 j = nbrs[p]
+                wp = w[p] * own[j]
                 r0 = x[i, 0] - x[j, 0]
                 r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
                 r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
@@ -228,15 +233,20 @@ def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, dtag, h, avc, beta, nu, 
                 rr = r0 * r0 + r1 * r1 + r2 * r2
                 vr = u0 * r0 + u1 * r1 + u2 * r2
                 rj = rho_hat[j] if kind[j] == 0 else 1.0
+                if hydro and kind[j] != 0:  # the mirrored wall's hydrostatic offset: -V_b g.(x_b - x_i) grad W_ib
+                    off = -(gx * r0 + gy * r1 + gz * r2) * wp  # g.(x_b - x_i) = -g.r
+                    a0 -= off * r0
+                    a1 -= off * r1
+                    a2 -= off * r2
                 mu = h * min(vr, 0.0) / (rr + eta2)
                 mumax = max(mumax, -mu)
                 # Monaghan's Pi_ij = (-alpha c0 mu + beta mu^2) / rho_ij; m_j / rho_ij = 2 V_j / (rho^_i + rho^_j)
-                s = -(2.0 / (ri + rj)) * (-avc * mu + beta * mu * mu) * w[p]
+                s = -(2.0 / (ri + rj)) * (-avc * mu + beta * mu * mu) * wp
                 a0 += s * r0
                 a1 += s * r1
                 a2 += s * r2
                 if nu > 0.0:  # Morris et al. (1997): m_j nu (rho_i + rho_j) / (rho_i rho_j) F_ij v_ij
-                    lv = nu * (ri + rj) / (ri * rj) * w[p] * rr / (rr + eta2_lap)
+                    lv = nu * (ri + rj) / (ri * rj) * wp * rr / (rr + eta2_lap)
                     a0 += lv * u0
                     a1 += lv * u1
                     a2 += lv * u2
@@ -291,20 +301,23 @@ def _fluid_speed(v, kind):
 
 @njit(inline="always")
 def _wall_begin(s, data):
-    sel, x, kind, vol, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
+    sel, x, kind, vol, vol_h, gvec, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
     b = sel[s]
     return True, cells[b], x[b, 0], x[b, 1], x[b, 2], (0.0, 0.0, 0.0)
 
 
 @njit(inline="always")
 def _wall_pair(s, i, r0, r1, r2, rr, data, f_):
-    """Fluid particle i near wall particle b = sel[s] (r = x_b - x_i): i gets m_i * (-V_b k_i
-    grad W_ib), the wall the opposite."""
-    sel, x, kind, vol, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
+    """Fluid particle i near wall particle b = sel[s] (r = x_b - x_i): i gets m_i * (-(V'_b (k_i
+    + k_b) + V_b g.(x_b - x_i)) grad W_ib) (V' the solve's volume, the second term the mirrored
+    wall's hydrostatic offset where gvec is g), the wall the opposite."""
+    sel, x, kind, vol, vol_h, gvec, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
     if kind[i] != 0:
         return f_
     b = sel[s]
-    f = mass[i] * vol[b] * (kappa[i] + kappa_v[i] + kappa[b] + kappa_v[b]) * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
+    off = gvec[0] * r0 + gvec[1] * r1 + gvec[2] * r2  # g . (x_b - x_i)
+    f = mass[i] * (vol[b] * (kappa[i] + kappa_v[i] + kappa[b] + kappa_v[b]) + vol_h[b] * off) * fac_g \
+        * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
     return f_[0] - f * r0, f_[1] - f * r1, f_[2] - f * r2
 
 
@@ -312,13 +325,13 @@ _wall_force_rows = cell_rows(_wall_begin, _wall_pair, end_vector, fastmath=_FAST
 
 
 @njit(cache=True, parallel=True)
-def _wall_forces(sel, x, kind, vol, mass, kappa, kappa_v, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max,
-                 out):
+def _wall_forces(sel, x, kind, vol, vol_h, gvec, mass, kappa, kappa_v, cells, start, nx, ny, dtag, reach, ktag, fac_g,
+                 inv_h, r2max, out):
     n = sel.shape[0]
     for chunk in prange((n + ROWS - 1) // ROWS):
         lo = np.int64(chunk) * ROWS
         _wall_force_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                         (sel, x, kind, vol, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out))
+                         (sel, x, kind, vol, vol_h, gvec, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out))
 
 
 def lattice_sum(kernel, h: float, dp: float, dim: int) -> float:
@@ -394,6 +407,7 @@ class DFSPH(Scheme):
     min_iterations: int = 2
     max_iterations: int = 100
     wall_unknowns: bool = False  # the wall particles beside the water as unknowns (module docstring); else Akinci's walls
+    wall_mirror: bool = True  # Akinci's walls with the fluid's stiffness mirrored onto them (module docstring)
     density_stats: SolveStats = field(default_factory=SolveStats)
     divergence_stats: SolveStats = field(default_factory=SolveStats)
 
@@ -482,6 +496,12 @@ class DFSPH(Scheme):
         return 0.05 * rho0, 1.5 * rho0
 
     @property
+    def _mirror(self) -> float:
+        """How many times a wall neighbour counts in the solve's operators: 2 with mirrored
+        walls (k_b = k_i in the pair term), 1 with Akinci's term or the wall unknowns."""
+        return 2.0 if self.wall_mirror and not self.wall_unknowns else 1.0
+
+    @property
     def radius(self) -> float:
         return self.kernel.radius(self.h)
 
@@ -507,6 +527,8 @@ class DFSPH(Scheme):
             self.alpha = np.zeros(n)
             self.n_nb = np.zeros(n, dtype=np.int32)
             self.gap = np.zeros(n)
+            self.vol_solve = np.zeros(n)
+            self.own_volume = np.ones(n)
             self.d = np.zeros(n)
             self.q = np.zeros(n)
             self.acc_p = np.zeros((n, 3))
@@ -525,7 +547,8 @@ class DFSPH(Scheme):
         np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=self.vol)
         self._volumes_at = ps.n
         density_factor(ps.x, ps.kind, self.wall_unknowns, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag,
-                       self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap)
+                       self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap,
+                       self._mirror)
         fluid = ps.kind == 0
         ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
         self._n_fluid = max(int(fluid.sum()), 1)
@@ -536,7 +559,11 @@ class DFSPH(Scheme):
         self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
         # every iteration of this step's solves reads the neighbours and weights listed here
-        self.rows.build(ps.x, fluid | self.free, self.n_nb, self.vol, system.cell_list, self._dtag, self._ktag,
+        # the solve's volumes: a wall particle counts `mirror` times (mirrored walls), in both operators
+        np.copyto(self.vol_solve, self.vol)
+        self.vol_solve[~fluid] *= self._mirror
+        np.divide(self.vol, self.vol_solve, out=self.own_volume)
+        self.rows.build(ps.x, fluid | self.free, self.n_nb, self.vol_solve, system.cell_list, self._dtag, self._ktag,
                         self._fac_g, h, r2)
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
@@ -669,8 +696,9 @@ class DFSPH(Scheme):
             self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0, dt_max)
         self.divergence_stats.add(*self._solve(system, self._dt, True))
         r = self.rows
-        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, self._dtag, h,
-                                 self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h, *self.gravity, self.acc)
+        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, self.own_volume, self._dtag, h,
+                                 self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h, *self.gravity,
+                                 self._mirror != 1.0, self.acc)
         dt = self._limit(_fluid_speed(ps.v, ps.kind), a2, mu, dt_max)
         _add_fluid(ps.v, self.acc, ps.kind, dt)
         self.density_stats.add(*self._solve(system, dt, False))
@@ -713,14 +741,19 @@ class DFSPH(Scheme):
     def wall_forces(self, view, cl, selection, p, out) -> None:
         """The pressure force (n, 3) [N] of the fluid on the selected wall particles: the
         opposite of the wall term of eq. (1) on each fluid neighbour, with the last solves'
-        stiffnesses and the wall volumes of the last step."""
+        stiffnesses and the solve's volumes, taken from the particles as they are now (a probe
+        samples after a sort: arrays of the last step's order would not match)."""
         cells, start, nx, ny, dim, reach = cl.args
         ps = view
         if self._volumes_at != ps.n:  # no solve yet (t = 0, or just resumed): no pressure to read
             out[:] = np.nan
             return
-        _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, self.vol, ps.mass, ps.kappa, ps.kappa_v,
-                     cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h, self.radius**2, out)
+        vol_h = ps.mass * (1.0 / (self.rho0 * self.lattice_sum))
+        vol = vol_h * np.where(ps.kind != 0, self._mirror, 1.0)
+        gvec = self.gravity if self._mirror != 1.0 else np.zeros(3)
+        _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, vol, vol_h, gvec, ps.mass, ps.kappa,
+                     ps.kappa_v, cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h,
+                     self.radius**2, out)
 
     def summary_numbers(self) -> dict:
         return {**self.density_stats.numbers("density"), **self.divergence_stats.numbers("divergence"),
