@@ -4,30 +4,25 @@ and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one
 velocities divergence-free, one removing the density error they would cause.
 
 Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
-its own runs). What holds (docs/results.md, "Incompressible SPH"): with `wall_unknowns`, still
-water in balance (the hydrostatic tank's floor gauge 1.0037 rho0 g H at t in [9, 10] s with 0.30
-% of noise at the default tolerance, 19.5 iterations a step, 849 steps for 10 s against about
-85,000); with the default Akinci walls, the dam break (dp = 0.0175 m, 1.5 s, 2 threads) in 1,877
-steps, 11.3 density iterations a step and 29.6 s against WCSPH's 25,979 steps and 48.0 s
-(paired: benchmarks/bench_incompressible.py; 0.57 x on 1 thread), its front within 9.0 % RMS of
-Martin & Moyce (WCSPH 11.7 %). What does not: with `wall_unknowns`,
-at dp = 0.035 m the dam break blows up at t = 0.72 s, when the surge hits the far wall: there a
-few fluid particles touch many wall unknowns, more rows than the fluid's velocities can
-satisfy, so the solve's matrix is singular and its target inconsistent, and the stiffnesses of
-a fluid particle and of the wall beside it grow to +-10^7 m^2/s^2 of opposite signs. Softening
-the wall rows (A + lambda diag on them, lambda 0.1-2, also as a pull towards the last step's
-values) kept that dam break to 0.75 s but brought the still tank's noise back to 5-15 %; taking
-only wall particles with at least 0.25-0.3 of a bulk particle's fluid coupling kept it too,
-with noise of 1-6.5 % and stiffness spikes of +-6,000; wall stiffnesses extrapolated from the
-fluid inside the solve (Galerkin, BiCGStab, GMRES) are in docs/results.md. So `wall_unknowns`
-is off by default: Akinci's walls and conjugate gradients, whose still tank is noisy (1.006
-rho0 g H, 9.1 %), and where 14-23 particles of the dam break end deeper than the first wall
-layer (by up to 0.2 dp, where the surge runs up and down the far wall, at up to 335 kPa:
-Akinci's wall term, kappa_i alone, pushes no harder than the particle's own stiffness).
-It needs, before it is registered: wall unknowns chosen so that the system stays consistent at
-impacts (e.g. one unknown per wall contact instead of per wall particle, or the wall rows
-solved as inequalities), and the case options (density_error, divergence_error,
-min_iterations, max_iterations).
+its own runs). What holds (docs/results.md, "Incompressible SPH"), with the default mirrored
+walls: still water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge 0.9993 rho0 g H
+over t in [9, 10] s with 0.65 % of noise, 831 steps for 10 s against about 85,000, 8.4 density
+iterations a step, the water at rest within 0.044 m/s); the dam break at dp = 0.05, 0.035,
+0.025 m with no escapes and no wall crossings, at dp = 0.0175 m with 0-2 crossings and its
+front within 9.7 % RMS of Martin & Moyce (WCSPH 11.7 %) in about 2,000 steps and 9-11
+iterations a step: 0.565 x WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the
+still tank's 10 s in 0.083 x). What
+does not: the issue's 10 x (each step is about 27 passes over the neighbour rows against
+WCSPH's one); the still tank's noise of 0.5 % (0.65 %); the Lobovsky impact pressures (the
+surge reaches the far wall 0.3 T late, slowed by the artificial viscosity, and the sensors read
+noisier than WCSPH's); the wall unknowns (`wall_unknowns`) blow the dam break up at impacts
+(dp = 0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows
+than their velocities can satisfy, a near-singular matrix whose stiffnesses grow to +-10^7
+m^2/s^2 of opposite signs; softened wall rows, stricter coupling rules, an active set and wall
+stiffnesses extrapolated inside the solve are measured in docs/results.md). It needs, before
+it is registered: the case options (density_error, divergence_error, min_iterations,
+max_iterations, the wall model), `lisse check`'s memory for the neighbour rows, and the
+pressure at impacts.
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
@@ -37,6 +32,24 @@ everywhere, which the walls do not let the density solver undo). The walls are t
 treatment's layers of particles on the fluid's lattice, of known volume. (Akinci et al.'s
 V_b = 1 / sum_k W_bk over wall particles, made for one irregular layer, gives the layer next to
 the fluid 1.5-1.8 dp^2 in 2D: still water started at 1.10 rho0 beside the walls.)
+
+The walls, by default mirrored (`wall_mirror`): Akinci et al.'s (2012) boundary particles
+with the fluid particle's stiffness mirrored onto each wall neighbour, kappa_b = kappa_i +
+g . (x_b - x_i) (the pressure continued into the wall with its hydrostatic increase, as Adami
+et al. 2012 extrapolate it). The pair term of eq. (1) below becomes -V_b (2 kappa_i + g . (x_b -
+x_i)) grad W_ib: its first part is linear in kappa and enters the solve as a wall neighbour of
+volume V'_b = 2 V_b, and so that the solve's matrix stays the adjoint pair (symmetric: tested),
+the density rate counts a wall neighbour with V'_b too (the predicted compression of moving
+towards a wall is twice the summed density's; the sum itself, rho^, keeps V_b); the second part
+does not depend on kappa and is a fixed force of the explicit step (explicit_forces, `hydro`).
+Why: with Akinci's term alone (kappa_i, V_b) a uniform pressure beside a wall is not in balance
+(below), the still tank read 1.006 rho0 g H with 9.1 % of noise and the dam break left 14-23
+particles deeper than the first wall layer (at up to 335 kPa where the surge runs up the far
+wall); mirrored without the offset, 0 crossings at four resolutions and 2.0 % noise, but the
+first fluid column beside each side wall got no vertical support from the wall (the mirrored
+stiffnesses above and below it cancel) and slid down the walls at 0.2-0.3 m/s, 0.6 m/s after
+10 s; with the offset, 0.65 % and the water at rest. The wall gauges read the reaction to both
+parts (momentum: tested).
 
 With `wall_unknowns`, the wall particles beside the water are unknowns of the solves as the
 fluid's are: each has a stiffness kappa_b and its density is held as a fluid particle's is, only it does not move (the
