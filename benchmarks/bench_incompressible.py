@@ -4,8 +4,8 @@
     python benchmarks/bench_incompressible.py --case hydrostatic --t-end 10 --threads 1
     python benchmarks/bench_incompressible.py --set dp=0.035 --set-b cfl=0.4
 
-One process per scheme (A: --a, default wcsph; B: --b, default dfsph, registered in its process
-while schemes/dfsph.py is not in the registry), each building the built-in case with its scheme
+One process per scheme (A: --a, default wcsph; B: --b, default dfsph; a lisse from before dfsph
+was registered gets it registered in its process), each building the built-in case with its scheme
 and advancing it in turns of --turn seconds of simulated time (default 0.05 s), so that both see
 the same machine within seconds and over the same stretch of the flow (a shared host drifts by
 1.5x within the hour: benchmarks/paired_ab.py). Timed: the whole step of the time loop but the
@@ -35,7 +35,7 @@ import lisse
 from lisse.schemes import SCHEMES
 from lisse.simulation import Simulation
 from lisse.callbacks import ProbeRecorder
-if "dfsph" not in SCHEMES:  # not registered yet: this process registers it for itself
+if "dfsph" not in SCHEMES:  # a lisse from before its registration: this process registers it
     from lisse.schemes.dfsph import DFSPH
     SCHEMES["dfsph"] = DFSPH
 threads, t_end, name = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]

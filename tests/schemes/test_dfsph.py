@@ -1,6 +1,5 @@
-"""The incompressible scheme (schemes/dfsph.py, not registered yet: each test registers it for
-itself): the step's neighbour rows against the sums over every pair, rest density of the
-starting lattice, the pressure force as the adjoint of the density's rate (no work on a
+"""The incompressible scheme (schemes/dfsph.py, registered as experimental): the step's
+neighbour rows against the sums over every pair, rest density of the starting lattice, the pressure force as the adjoint of the density's rate (no work on a
 divergence-free flow) and equal and opposite with the walls (momentum), the solve's matrix
 symmetric and positive with the wall particles' rows, the density prediction of second order,
 one solve to its tolerance on a still column, still water in balance, a coarse dam break
@@ -16,9 +15,8 @@ from lisse.validate.reference import dam_break_front_error
 
 @pytest.fixture
 def dfsph():
-    SCHEMES["dfsph"] = DFSPH
-    yield DFSPH
-    del SCHEMES["dfsph"]
+    assert SCHEMES["dfsph"] is DFSPH  # registered (experimental)
+    return DFSPH
 
 
 def _prepared(name="hydrostatic", wall_unknowns=True, **kw):
@@ -308,3 +306,19 @@ def test_it_refuses_what_it_does_not_do(dfsph):
         lisse.builtin_case("dam-break", scheme="dfsph", integrator="symplectic")
     with pytest.raises(CaseError, match="boundary: got 'ghost'; allowed: dynamic with scheme = 'dfsph'"):
         lisse.builtin_case("dam-break", scheme="dfsph", boundary="ghost")
+    with pytest.raises(CaseError, match=r"density_error: got 0.0; allowed: a number in \(0, 0.1\)"):
+        lisse.builtin_case("dam-break", scheme="dfsph", density_error=0.0)
+    with pytest.raises(CaseError, match=r"max_iterations: got 1; allowed: an integer >= max\(1, min_iterations = 2\)"):
+        lisse.builtin_case("dam-break", scheme="dfsph", max_iterations=1)
+    with pytest.raises(CaseError, match="density_error: got 1e-05; allowed: the default .* an option of dfsph"):
+        lisse.builtin_case("dam-break", density_error=1e-5)  # a WCSPH case
+    with pytest.raises(CaseError, match=r"bodies: got '1 \[\[body\]\] tables'; allowed: none with scheme = 'dfsph'"):
+        lisse.builtin_case("floating-box", scheme="dfsph")
+
+
+def test_its_solver_options_come_from_the_case(dfsph):
+    case = lisse.builtin_case("hydrostatic", scheme="dfsph", dp=0.1, density_error=2e-5, divergence_error=5e-4,
+                              min_iterations=3, max_iterations=40)
+    sc = lisse.Simulation(case).scheme
+    assert (sc.density_error, sc.divergence_error, sc.min_iterations, sc.max_iterations) == (2e-5, 5e-4, 3, 40)
+    assert sc.wall_mirror and not sc.wall_unknowns

@@ -83,6 +83,9 @@ class Wall:
         return self.body.dim
 
 
+_SOLVER_OPTIONS = ("density_error", "divergence_error", "min_iterations", "max_iterations")
+
+
 def opt(default=MISSING, unit="-", doc=""):
     """A case field with its unit and meaning: the schema that docs/reference.md is made from."""
     return field(default=default, metadata={"unit": unit, "doc": doc})
@@ -129,7 +132,9 @@ class Case:
     scheme: str = opt("wcsph", "", "the scheme: wcsph (a weakly-compressible liquid, Tait), tvf (the transport-"
                       "velocity formulation of Adami et al. 2013, for closed or periodic flows), gas (ideal gas, "
                       "summation density, energy equation) or multiphase (several immiscible weakly-compressible "
-                      "fluids, [[phase]] tables; Colagrossi & Landrini 2003); " + ", ".join(SCHEMES))
+                      "fluids, [[phase]] tables; Colagrossi & Landrini 2003) or dfsph (experimental: an "
+                      "incompressible liquid, divergence-free SPH, Bender & Koschier 2017, time steps from the "
+                      "flow's speed; docs/results.md says what it holds and what not yet); " + ", ".join(SCHEMES))
     viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
                          "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
     nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
@@ -154,6 +159,13 @@ class Case:
     precision: str = opt("double", "", "wcsph: precision of what the pair loops read of each particle: double, or "
                          "single (float32 rows: positions from the domain's centre, velocities, densities, "
                          "pressures; the particles' state, the sums and the time stepping stay double)")
+    density_error: float = opt(1e-4, "-", "dfsph: the density solve's tolerance, the mean compression left over "
+                               "rho0 (1e-4: 0.01 %)")
+    divergence_error: float = opt(1e-3, "-", "dfsph: the divergence solve's tolerance, the mean compression rate "
+                                  "left times dt, over rho0 (1e-3: 0.1 %)")
+    min_iterations: int = opt(2, "", "dfsph: iterations of the density solve at least, every step")
+    max_iterations: int = opt(100, "", "dfsph: iterations of each solve at most; a step that reaches it above the "
+                              "tolerance is counted in the summary (density_unconverged_steps)")
     integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")
@@ -284,6 +296,10 @@ class Case:
         if self.precision != "double" and "precision" not in scheme.options:
             bad("precision", self.precision, f"double with scheme = {self.scheme!r} (single precision is for "
                 f"{', '.join(n for n, s in SCHEMES.items() if 'precision' in s.options)})")
+        for f in fields(self):  # the solver options of a scheme that has them, left at their default by the others
+            if f.name in _SOLVER_OPTIONS and getattr(self, f.name) != f.default and f.name not in scheme.options:
+                bad(f.name, getattr(self, f.name), f"the default ({f.default!r}) with scheme = {self.scheme!r}: it is "
+                    f"an option of {', '.join(n for n, s in SCHEMES.items() if f.name in s.options)}")
         self._validate_bodies(bad)
         self._validate_phases(bad)
         for k, w in enumerate(self.solids):

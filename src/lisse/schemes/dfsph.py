@@ -3,8 +3,8 @@ speed, not by a speed of sound (Bender & Koschier 2017, "Divergence-free SPH for
 and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one making the
 velocities divergence-free, one removing the density error they would cause.
 
-Status: NOT REGISTERED (no case can select it yet; tests/schemes/test_dfsph.py registers it for
-its own runs). What holds (docs/results.md, "Incompressible SPH"), with the default mirrored
+Status: experimental (`scheme = "dfsph"`; its issue stays open). What holds (docs/results.md,
+"Incompressible SPH"), with the default mirrored
 walls: still water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge 0.9993 rho0 g H
 over t in [9, 10] s with 0.65 % of noise, 831 steps for 10 s against about 85,000, 8.4 density
 iterations a step, the water at rest within 0.044 m/s); the dam break at dp = 0.05, 0.035,
@@ -19,10 +19,8 @@ noisier than WCSPH's); the wall unknowns (`wall_unknowns`) blow the dam break up
 (dp = 0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows
 than their velocities can satisfy, a near-singular matrix whose stiffnesses grow to +-10^7
 m^2/s^2 of opposite signs; softened wall rows, stricter coupling rules, an active set and wall
-stiffnesses extrapolated inside the solve are measured in docs/results.md). It needs, before
-it is registered: the case options (density_error, divergence_error, min_iterations,
-max_iterations, the wall model), `lisse check`'s memory for the neighbour rows, and the
-pressure at impacts.
+stiffnesses extrapolated inside the solve are measured in docs/results.md); periodic axes,
+heat conduction, phases and rigid bodies (refused by `validate`); IISPH.
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
@@ -146,7 +144,7 @@ from ..kernels import Kernel, get_kernel
 from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
-from .base import Scheme
+from .base import Scheme, register_scheme
 from .solver_rows import SolverRows
 from .wcsph import _vec3
 
@@ -396,6 +394,7 @@ class SolveStats:
                 f"{prefix}_warm_scale_mean": self.warm_total / self.steps if self.steps else 0.0}
 
 
+@register_scheme
 @dataclass
 class DFSPH(Scheme):
     """The divergence-free incompressible scheme: its solvers and its own step.
@@ -425,7 +424,8 @@ class DFSPH(Scheme):
     divergence_stats: SolveStats = field(default_factory=SolveStats)
 
     name = "dfsph"
-    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0")
+    options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
+               "min_iterations", "max_iterations")
     wall_treatments = ("dynamic",)
     reads = ("v", "rho", "mass", "kind")
 
@@ -458,6 +458,15 @@ class DFSPH(Scheme):
         def bad(name, value, allowed):
             raise CaseError(f"{name}: got {value!r}; allowed: {allowed}")
 
+        for name, lo, hi in (("density_error", 0.0, 0.1), ("divergence_error", 0.0, 1.0)):
+            v = getattr(case, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo < v < hi:
+                bad(name, v, f"a number in ({lo:g}, {hi:g}) (a fraction of rho0)")
+        lo_it, hi_it = case.min_iterations, case.max_iterations
+        if isinstance(lo_it, bool) or not isinstance(lo_it, int) or lo_it < 0:
+            bad("min_iterations", lo_it, "an integer >= 0")
+        if isinstance(hi_it, bool) or not isinstance(hi_it, int) or hi_it < max(1, lo_it):
+            bad("max_iterations", hi_it, f"an integer >= max(1, min_iterations = {lo_it})")
         if case.integrator != "leapfrog":
             bad("integrator", case.integrator, "leapfrog (the default) with scheme = 'dfsph': the scheme takes its own "
                 "step (symplectic Euler around its pressure solves); leave integrator unset")
@@ -467,6 +476,9 @@ class DFSPH(Scheme):
             bad("diffusivity", case.diffusivity, "0 with scheme = 'dfsph' (heat conduction is not built into it yet)")
         if case.c0 is None and case.g_norm == 0 and case.alpha > 0:
             bad("c0", None, "a speed with alpha > 0 and no gravity (the artificial viscosity's scale), or alpha = 0")
+        if case.bodies:
+            bad("bodies", f"{len(case.bodies)} [[body]] tables", "none with scheme = 'dfsph' (the bodies are not "
+                "coupled to its solves yet: use scheme = 'wcsph')")
         if case.phases:
             bad("phases", [q.name for q in case.phases], "no [[phase]] tables with scheme = 'dfsph' (one fluid; "
                 "several phases need scheme = 'multiphase')")
@@ -777,8 +789,8 @@ class DFSPH(Scheme):
         return f"iters {d.iterations / max(d.steps, 1):.1f}+{v.iterations / max(v.steps, 1):.1f}"
 
     def summary_line(self, case) -> str:
-        return (f"dfsph: incompressible, density error <= {100 * self.density_error:g} %, divergence error <= "
-                f"{100 * self.divergence_error:g} %")
+        return (f"dfsph (experimental): incompressible, density error <= {100 * self.density_error:g} %, "
+                f"divergence error <= {100 * self.divergence_error:g} %")
 
     def restored(self, ps) -> None:
         self._n = -1
