@@ -162,6 +162,75 @@ def dam_break(ctx: Context) -> Outcome:
         f"{delay['rms_rel'] * 100:.1f} % RMS of the experiment's.")
 
 
+# -- the incompressible scheme (dfsph, experimental) ---------------------------------------------
+def hydrostatic_dfsph(ctx: Context) -> Outcome:
+    """The still tank under scheme = "dfsph" (issue 19's targets): the floor gauge's mean over
+    the last second within 0.5 % of rho0 g H and its standard deviation there below 0.5 % (no
+    acoustic noise), the water at rest (1 % of sqrt(g H)), every solve within its tolerance, and
+    at least 20 x fewer steps than WCSPH's acoustic step would take. Quick: dp = 0.05 m, 3 s,
+    the noise judged at 2 %."""
+    rho0, g, H = 1000.0, 9.81, 1.0
+    res, run, wall = ctx.simulate("hydrostatic", "dfsph", scheme="dfsph", **(dict(dp=0.05, t_end=3.0) if ctx.quick else {}))
+    s = res.summary
+    t, p = run.probes["t"], run.probes["bottom"]
+    late = t >= s["t_end"] - 1.0
+    ps = res.system.particles
+    vmax = float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
+    case = builtin_case("hydrostatic", dp=s["dp"])
+    acoustic = s["t_end"] / (case.cfl * case.h / case.sound_speed)
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, p, lw=1, label="lisse, dfsph: floor gauge `bottom`")
+    ax.axhline(rho0 * g * H, color="k", ls="--", label="rho0 g H = 9810 Pa")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("pressure [Pa]")
+    ax.set_ylim(0.9 * rho0 * g * H, 1.1 * rho0 * g * H)
+    ax.legend()
+    ax.set_title("hydrostatic tank under dfsph: floor pressure")
+    return Outcome("hydrostatic-dfsph", [
+        Metric("floor pressure error, mean over the last 1 s", abs(float(p[late].mean()) / (rho0 * g * H) - 1) * 100,
+               0.5, unit="%"),
+        Metric("floor pressure standard deviation over the last 1 s / rho0 g H", float(p[late].std()) / (rho0 * g * H)
+               * 100, 2.0 if ctx.quick else 0.5, unit="%"),
+        Metric("largest speed at the end / sqrt(g H)", vmax / math.sqrt(g * H) * 100, 1.0, unit="%"),
+        Metric("steps with a solve stopped above its tolerance", s["density_unconverged_steps"]
+               + s["divergence_unconverged_steps"], 0),
+        Metric("WCSPH's acoustic steps / dfsph's steps", acoustic / s["steps"], 20.0, op=">="),
+        Metric("escaped particles", s["n_escaped"], 0),
+    ], [_save(fig, ctx.figure("hydrostatic-dfsph"))], _n(res), wall,
+        f"dp = {s['dp']:.4g} m, t_end = {s['t_end']:g} s, {s['steps']} steps, "
+        f"{s['density_iterations_mean']:.1f} density iterations a step")
+
+
+def dam_break_dfsph(ctx: Context) -> Outcome:
+    """The seed's dam break under scheme = "dfsph" (issue 19's targets): the surge front within
+    11.7 % RMS of Martin & Moyce (WCSPH's at this dp), no escapes, no wall crossings, every solve
+    within its tolerance. Quick: dp = 0.05 m, 1 s (the front judged at 12 %)."""
+    res, run, wall = ctx.simulate("dam-break", "dfsph", scheme="dfsph", **(dict(dp=0.05, t_end=1.0) if ctx.quick else {}))
+    s = res.summary
+    err = dam_break_front_error(run.probes["t"], run.probes["front"])
+    ref = load_reference(MARTIN_MOYCE_TABLE2)
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(run.probes["t"] * math.sqrt(2 * 9.81 / 1.0), run.probes["front"], label=f"lisse, dfsph, dp = {s['dp']:g} m")
+    ax.plot(ref["T"], ref["Z"], "ko", ms=4, label="Martin & Moyce (1952), Table 2")
+    ax.set_xlim(0, 3.2)
+    ax.set_ylim(1, 4)
+    ax.set_xlabel("T = t sqrt(2 g / a)")
+    ax.set_ylabel("Z = front / a")
+    ax.legend()
+    ax.set_title("dam break under dfsph: surge front")
+    return Outcome("dam-break-dfsph", [
+        Metric("front vs Martin & Moyce, RMS for T <= 3", err["rms_rel"] * 100, 12.0 if ctx.quick else 11.7, unit="%"),
+        Metric("escaped particles", s["n_escaped"], 0),
+        Metric("wall crossings", s["n_wall_crossings"], 0),
+        Metric("steps with a solve stopped above its tolerance", s["density_unconverged_steps"]
+               + s["divergence_unconverged_steps"], 0),
+    ], [_save(fig, ctx.figure("dam-break-dfsph"))], _n(res), wall,
+        f"dp = {s['dp']:g} m, t_end = {s['t_end']:g} s, {s['steps']} steps, "
+        f"{s['density_iterations_mean']:.1f} density iterations a step")
+
+
 # -- drop splash ----------------------------------------------------------------------------------
 def drop_splash(ctx: Context) -> Outcome:
     kw = dict(dp=0.01, t_end=0.4, probe_every=0.01) if ctx.quick else {}
@@ -562,5 +631,5 @@ def convergence(ctx: Context) -> Outcome:
 CASES = {
     "hydrostatic": hydrostatic, "hydrostatic-3d": hydrostatic_3d, "dam-break": dam_break, "dam-break-3d": dam_break_3d,
     "dam-break-lobovsky": dam_break_lobovsky, "drop-splash": drop_splash, "poiseuille": poiseuille_flow, "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
-    "convergence": convergence,
+    "convergence": convergence, "hydrostatic-dfsph": hydrostatic_dfsph, "dam-break-dfsph": dam_break_dfsph,
 }
