@@ -95,6 +95,27 @@ def hydrostatic_3d(ctx: Context) -> Outcome:
     return _still_tank(ctx, "hydrostatic-3d", dict(dp=0.1, t_end=1.0), window=0.5, threshold=0.5)
 
 
+def _largest_speed(res) -> float:
+    """The largest fluid speed at the end of a run [m/s]."""
+    ps = res.system.particles
+    return float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
+
+
+def _floor_figure(t, p, label: str, title: str):
+    """The floor gauge of a still tank 1 m deep against rho0 g H."""
+    rgh = 1000.0 * 9.81 * 1.0
+    plt = figure_module()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, p, lw=1, label=label)
+    ax.axhline(rgh, color="k", ls="--", label="rho0 g H = 9810 Pa")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("pressure [Pa]")
+    ax.set_ylim(0.9 * rgh, 1.1 * rgh)
+    ax.legend()
+    ax.set_title(title)
+    return fig
+
+
 def _still_tank(ctx: Context, name: str, quick: dict, window: float, threshold: float) -> Outcome:
     """Still water 1 m deep: the floor gauge's mean over the last `window` seconds against
     rho0 g H (threshold in %), the largest speed at the end against sqrt(g H) (1 %), no escapes."""
@@ -103,17 +124,8 @@ def _still_tank(ctx: Context, name: str, quick: dict, window: float, threshold: 
     t, p = run.probes["t"], run.probes["bottom"]
     t_end = res.summary["t_end"]
     mean = float(p[t >= t_end - window].mean())
-    ps = res.system.particles
-    vmax = float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
-    plt = figure_module()
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(t, p, lw=1, label="lisse: floor gauge `bottom`")
-    ax.axhline(rho0 * g * H, color="k", ls="--", label="rho0 g H = 9810 Pa")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("pressure [Pa]")
-    ax.set_ylim(0.9 * rho0 * g * H, 1.1 * rho0 * g * H)
-    ax.legend()
-    ax.set_title(f"{name}: floor pressure ({res.summary['dim']}D)")
+    vmax = _largest_speed(res)
+    fig = _floor_figure(t, p, "lisse: floor gauge `bottom`", f"{name}: floor pressure ({res.summary['dim']}D)")
     return Outcome(name, [
         Metric(f"floor pressure error, mean over the last {window:g} s", abs(mean / (rho0 * g * H) - 1) * 100,
                threshold, unit="%"),
@@ -123,26 +135,34 @@ def _still_tank(ctx: Context, name: str, quick: dict, window: float, threshold: 
 
 
 # -- dam break ------------------------------------------------------------------------------------
-def dam_break(ctx: Context) -> Outcome:
-    kw = dict(dp=0.035, t_end=0.75) if ctx.quick else {}
-    res, run, wall = ctx.simulate("dam-break", **kw)
-    err = dam_break_front_error(run.probes["t"], run.probes["front"])
-    delay = dam_break_release_delay(run.probes["t"], run.probes["front"])
+def _front_figure(run, label: str, title: str):
+    """The surge front of a run of the seed's dam break (column width a = 1 m) against Martin &
+    Moyce's Table 2, in their units; (figure, axes), the legend left to the caller."""
     ref = load_reference(MARTIN_MOYCE_TABLE2)
     plt = figure_module()
     fig, ax = plt.subplots(figsize=(7, 4))
-    T = run.probes["t"] * math.sqrt(2 * 9.81 / 1.0)
-    ax.plot(T, run.probes["front"] / 1.0, label=f"lisse, dp = {res.summary['dp']:g} m")
-    ax.plot(T + delay["delay_T"], run.probes["front"] / 1.0, "--", lw=1,
-            label=f"the same, moved later by T = {delay['delay_T']:.2f} (diagnostic)")
+    ax.plot(run.probes["t"] * math.sqrt(2 * 9.81 / 1.0), run.probes["front"] / 1.0, label=label)
     ax.plot(ref["T"], ref["Z"], "ko", ms=4, label="Martin & Moyce (1952), Table 2")
     ax.set_xlim(0, 3.2)
     ax.set_ylim(1, 4)
     ax.set_xlabel("T = t sqrt(2 g / a)")
     ax.set_ylabel("Z = front / a")
+    ax.set_title(title)
+    return fig, ax
+
+
+def dam_break(ctx: Context) -> Outcome:
+    kw = dict(dp=0.035, t_end=0.75) if ctx.quick else {}
+    res, run, wall = ctx.simulate("dam-break", **kw)
+    err = dam_break_front_error(run.probes["t"], run.probes["front"])
+    delay = dam_break_release_delay(run.probes["t"], run.probes["front"])
+    fig, ax = _front_figure(run, f"lisse, dp = {res.summary['dp']:g} m", "dam break: surge front")
+    T = run.probes["t"] * math.sqrt(2 * 9.81 / 1.0)
+    ax.plot(T + delay["delay_T"], run.probes["front"] / 1.0, "--", lw=1,
+            label=f"the same, moved later by T = {delay['delay_T']:.2f} (diagnostic)")
     ax.legend()
-    ax.set_title("dam break: surge front")
     figs = [_save(fig, ctx.figure("dam-break"))]
+    plt = figure_module()
     # a picture of the flow, for the README and the report
     from ..viz.snapshot import draw_frame
 
@@ -174,19 +194,10 @@ def hydrostatic_dfsph(ctx: Context) -> Outcome:
     s = res.summary
     t, p = run.probes["t"], run.probes["bottom"]
     late = t >= s["t_end"] - 1.0
-    ps = res.system.particles
-    vmax = float(np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max())
+    vmax = _largest_speed(res)
     case = builtin_case("hydrostatic", dp=s["dp"])
     acoustic = s["t_end"] / (case.cfl * case.h / case.sound_speed)
-    plt = figure_module()
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    ax.plot(t, p, lw=1, label="lisse, dfsph: floor gauge `bottom`")
-    ax.axhline(rho0 * g * H, color="k", ls="--", label="rho0 g H = 9810 Pa")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("pressure [Pa]")
-    ax.set_ylim(0.9 * rho0 * g * H, 1.1 * rho0 * g * H)
-    ax.legend()
-    ax.set_title("hydrostatic tank under dfsph: floor pressure")
+    fig = _floor_figure(t, p, "lisse, dfsph: floor gauge `bottom`", "hydrostatic tank under dfsph: floor pressure")
     return Outcome("hydrostatic-dfsph", [
         Metric("floor pressure error, mean over the last 1 s", abs(float(p[late].mean()) / (rho0 * g * H) - 1) * 100,
                0.5, unit="%"),
@@ -209,17 +220,8 @@ def dam_break_dfsph(ctx: Context) -> Outcome:
     res, run, wall = ctx.simulate("dam-break", "dfsph", scheme="dfsph", **(dict(dp=0.05, t_end=1.0) if ctx.quick else {}))
     s = res.summary
     err = dam_break_front_error(run.probes["t"], run.probes["front"])
-    ref = load_reference(MARTIN_MOYCE_TABLE2)
-    plt = figure_module()
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(run.probes["t"] * math.sqrt(2 * 9.81 / 1.0), run.probes["front"], label=f"lisse, dfsph, dp = {s['dp']:g} m")
-    ax.plot(ref["T"], ref["Z"], "ko", ms=4, label="Martin & Moyce (1952), Table 2")
-    ax.set_xlim(0, 3.2)
-    ax.set_ylim(1, 4)
-    ax.set_xlabel("T = t sqrt(2 g / a)")
-    ax.set_ylabel("Z = front / a")
+    fig, ax = _front_figure(run, f"lisse, dfsph, dp = {s['dp']:g} m", "dam break under dfsph: surge front")
     ax.legend()
-    ax.set_title("dam break under dfsph: surge front")
     return Outcome("dam-break-dfsph", [
         Metric("front vs Martin & Moyce, RMS for T <= 3", err["rms_rel"] * 100, 12.0 if ctx.quick else 11.7, unit="%"),
         Metric("escaped particles", s["n_escaped"], 0),
