@@ -24,8 +24,7 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-from paired_ab import _value  # a --set value: JSON, or else the text itself (the script's folder is on the path)
+from paired_ab import _value, ratio_line  # (the script's folder is on the path)
 
 CHILD = r"""
 import json, sys, time
@@ -141,9 +140,7 @@ def main(argv=None) -> int:
         print(f"{side} {scheme:>6s}: {total[side] + first[side]['s']:.2f} s ({first[side]['s']:.2f} s the first turn), "
               f"{steps[side]} steps, {1e3 * total[side] / max(steps[side] - first[side]['steps'], 1):.3f} ms a step "
               f"after the first turn, {f['n']} particles; {extra}")
-    q = np.percentile(ratios, [25, 50, 75]) if ratios else [float("nan")] * 3
-    print(f"B / A after the first turn: total {total['B'] / total['A']:.3f}; per turn median {q[1]:.3f} "
-          f"(quartiles {q[0]:.3f}, {q[2]:.3f}; {len(ratios)} turns)")
+    print(ratio_line("B / A after the first turn", total["B"], total["A"], ratios))
     return 0
 
 

@@ -84,6 +84,14 @@ def source_tree(rev: str, root: Path, tmp: Path) -> Path:
     return out / "src"
 
 
+def ratio_line(label: str, b: float, a: float, ratios) -> str:
+    """The summary line of a paired run: the ratio of the totals b / a and the median and
+    quartiles of the per-turn ratios."""
+    q = np.percentile(ratios, [25, 50, 75]) if ratios else [float("nan")] * 3
+    return (f"{label}: total {b / a:.3f}; per turn median {q[1]:.3f} (quartiles {q[0]:.3f}, {q[2]:.3f}; "
+            f"{len(ratios)} turns)")
+
+
 def _value(text: str):
     """A --set value: JSON (numbers, lists, quoted strings) or else the text itself."""
     try:
@@ -153,9 +161,7 @@ def main(argv=None) -> int:
     for side, rev in label.items():
         print(f"{side} {rev:>12s}: {total[side]:.2f} s over {steps[side]} steps, {1e3 * total[side] / steps[side]:.3f} "
               f"ms per step, {1e6 * total[side] / steps[side] / n:.3f} us per particle-step")
-    q = np.percentile(ratios, [25, 50, 75]) if ratios else [float("nan")] * 3
-    print(f"B / A: total {total['B'] / total['A']:.3f}; per turn median {q[1]:.3f} "
-          f"(quartiles {q[0]:.3f}, {q[2]:.3f}; {len(ratios)} turns)")
+    print(ratio_line("B / A", total["B"], total["A"], ratios))
     return 0
 
 

@@ -184,9 +184,9 @@ def test_the_mirrored_walls_keep_the_matrix_symmetric_and_conserve_momentum(dfsp
     def offset():
         r = sc.rows
         out = [np.zeros((ps.n, 3)), np.zeros((ps.n, 3))]
-        for hydro, a in zip((True, False), out):
-            explicit_forces(ps.x, np.zeros((ps.n, 3)), ps.kind, sc.rho_hat, r.offs, r.nbrs, r.w, sc.own_volume,
-                            sc._dtag, sc.h, 0.0, 0.0, 0.0, 1e-6 * sc.h**2, *sc.gravity, hydro, a)
+        for hydro, a in zip((sc.gravity, np.zeros(3)), out):
+            explicit_forces(ps.x, np.zeros((ps.n, 3)), ps.kind, sc.rho_hat, r.offs, r.nbrs, r.w, 1.0 / sc._mirror,
+                            sc._dtag, sc.h, 0.0, 0.0, 0.0, 1e-6 * sc.h**2, *sc.gravity, *hydro, a)
         return out[0] - out[1]
 
     ps.kappa[:] = np.where(free, rng.normal(size=ps.n), 0.0)

@@ -83,7 +83,7 @@ class Wall:
         return self.body.dim
 
 
-_SOLVER_OPTIONS = ("density_error", "divergence_error", "min_iterations", "max_iterations")
+_SCHEME_OPTIONS = ("precision", "density_error", "divergence_error", "min_iterations", "max_iterations")
 
 
 def opt(default=MISSING, unit="-", doc=""):
@@ -293,11 +293,8 @@ class Case:
                 bad(f"fluids[{k}].pressure", b.pressure, "a finite number (> 0 for a gas)")
         scheme = SCHEMES[self.scheme]
         scheme.validate(self)  # the scheme's own rules (schemes/)
-        if self.precision != "double" and "precision" not in scheme.options:
-            bad("precision", self.precision, f"double with scheme = {self.scheme!r} (single precision is for "
-                f"{', '.join(n for n, s in SCHEMES.items() if 'precision' in s.options)})")
-        for f in fields(self):  # the solver options of a scheme that has them, left at their default by the others
-            if f.name in _SOLVER_OPTIONS and getattr(self, f.name) != f.default and f.name not in scheme.options:
+        for f in fields(self):  # the options of the schemes that have them, left at their default by the others
+            if f.name in _SCHEME_OPTIONS and getattr(self, f.name) != f.default and f.name not in scheme.options:
                 bad(f.name, getattr(self, f.name), f"the default ({f.default!r}) with scheme = {self.scheme!r}: it is "
                     f"an option of {', '.join(n for n, s in SCHEMES.items() if f.name in s.options)}")
         self._validate_bodies(bad)

@@ -39,7 +39,7 @@ x_i)) grad W_ib: its first part is linear in kappa and enters the solve as a wal
 volume V'_b = 2 V_b, and so that the solve's matrix stays the adjoint pair (symmetric: tested),
 the density rate counts a wall neighbour with V'_b too (the predicted compression of moving
 towards a wall is twice the summed density's; the sum itself, rho^, keeps V_b); the second part
-does not depend on kappa and is a fixed force of the explicit step (explicit_forces, `hydro`).
+does not depend on kappa and is a fixed force of the explicit step (explicit_forces).
 Why: with Akinci's term alone (kappa_i, V_b) a uniform pressure beside a wall is not in balance
 (below), the still tank read 1.006 rho0 g H with 9.1 % of noise and the dam break left 14-23
 particles deeper than the first wall layer (at up to 335 kPa where the surge runs up the far
@@ -213,12 +213,14 @@ def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag,
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, own, dtag, h, avc, beta, nu, eta2_lap, gx, gy, gz, hydro,
-                    acc):
+def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, wall_share, dtag, h, avc, beta, nu, eta2_lap, gx, gy, gz,
+                    hx, hy, hz, acc):
     """The non-pressure acceleration of every fluid particle [m/s^2] over its neighbour rows
-    (solver_rows.py: w_ij = V_j (dW/dr) / r, times own_j = V_j / the solve's volume, so that a
-    mirrored wall counts once here): gravity, Monaghan's artificial viscosity and the laminar
-    term of Morris et al. (1997), walls with their own velocity; 0 for walls. Returns (max |a|^2,
+    (solver_rows.py: w_ij = V'_j (dW/dr) / r with the solve's volumes, a wall neighbour's times
+    wall_share = V_b / V'_b so that a mirrored wall counts once here): gravity (gx, gy, gz),
+    Monaghan's artificial viscosity and the laminar term of Morris et al. (1997), walls with their
+    own velocity, and the mirrored walls' hydrostatic offset -V_b h.(x_b - x_i) grad W_ib with
+    (hx, hy, hz) = g (0 where the walls are not mirrored); 0 for walls. Returns (max |a|^2,
     max mu) over the fluid."""
     dim = len(dtag)
     eta2 = 0.01 * h * h
@@ -234,7 +236,7 @@ def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, own, dtag, h, avc, beta,
             a0, a1, a2 = gx, gy, gz
             for p in range(offs[i], offs[i + 1]):
                 j = nbrs[p]
-                wp = w[p] * own[j]
+                wp = w[p] if kind[j] == 0 else w[p] * wall_share
                 r0 = x[i, 0] - x[j, 0]
                 r1 = x[i, 1] - x[j, 1] if dim >= 2 else 0.0
                 r2 = x[i, 2] - x[j, 2] if dim >= 3 else 0.0
@@ -244,8 +246,8 @@ def explicit_forces(x, v, kind, rho_hat, offs, nbrs, w, own, dtag, h, avc, beta,
                 rr = r0 * r0 + r1 * r1 + r2 * r2
                 vr = u0 * r0 + u1 * r1 + u2 * r2
                 rj = rho_hat[j] if kind[j] == 0 else 1.0
-                if hydro and kind[j] != 0:  # the mirrored wall's hydrostatic offset: -V_b g.(x_b - x_i) grad W_ib
-                    off = -(gx * r0 + gy * r1 + gz * r2) * wp  # g.(x_b - x_i) = -g.r
+                if kind[j] != 0:  # the mirrored wall's hydrostatic offset: -V_b h.(x_b - x_i) grad W_ib
+                    off = -(hx * r0 + hy * r1 + hz * r2) * wp  # h.(x_b - x_i) = -h.r
                     a0 -= off * r0
                     a1 -= off * r1
                     a2 -= off * r2
@@ -321,7 +323,7 @@ def _wall_begin(s, data):
 def _wall_pair(s, i, r0, r1, r2, rr, data, f_):
     """Fluid particle i near wall particle b = sel[s] (r = x_b - x_i): i gets m_i * (-(V'_b (k_i
     + k_b) + V_b g.(x_b - x_i)) grad W_ib) (V' the solve's volume, the second term the mirrored
-    wall's hydrostatic offset where gvec is g), the wall the opposite."""
+    wall's hydrostatic offset, gvec = g or 0: DFSPH._offset_gravity), the wall the opposite."""
     sel, x, kind, vol, vol_h, gvec, mass, kappa, kappa_v, cells, ktag, fac_g, inv_h, out = data
     if kind[i] != 0:
         return f_
@@ -377,7 +379,7 @@ class SolveStats:
     unconverged: int = 0  # steps that reached max_iterations above the tolerance
     last_error: float = 0.0
     worst_error: float = 0.0  # the largest mean error a solve ended with
-    warm_total: float = 0.0  # the sum of the warm starts' scales (the density solve's)
+    warm_total: float = 0.0  # the sum of the warm starts' scales (a solve that scales its warm start)
 
     def add(self, iterations: int, error: float, converged: bool) -> None:
         self.steps += 1
@@ -390,8 +392,7 @@ class SolveStats:
     def numbers(self, prefix: str) -> dict:
         return {f"{prefix}_iterations_mean": self.iterations / self.steps if self.steps else 0.0,
                 f"{prefix}_iterations_max": self.most, f"{prefix}_unconverged_steps": self.unconverged,
-                f"{prefix}_error_max": self.worst_error,
-                f"{prefix}_warm_scale_mean": self.warm_total / self.steps if self.steps else 0.0}
+                f"{prefix}_error_max": self.worst_error}
 
 
 @register_scheme
@@ -447,11 +448,11 @@ class DFSPH(Scheme):
     # -- the case ---------------------------------------------------------------------------
     @classmethod
     def from_case(cls, case, treatments) -> "DFSPH":
-        opts = {k: getattr(case, k) for k in ("density_error", "divergence_error", "min_iterations", "max_iterations")
-                if hasattr(case, k)}  # the solvers' options, once the case model has them
         return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim,
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
-                   nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, **opts)
+                   nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, density_error=case.density_error,
+                   divergence_error=case.divergence_error, min_iterations=case.min_iterations,
+                   max_iterations=case.max_iterations)
 
     @classmethod
     def validate(cls, case) -> None:
@@ -527,6 +528,18 @@ class DFSPH(Scheme):
         return 2.0 if self.wall_mirror and not self.wall_unknowns else 1.0
 
     @property
+    def _offset_gravity(self) -> np.ndarray:
+        """The gravity of the mirrored walls' hydrostatic offset [m/s^2]: g, or 0 unmirrored."""
+        return self.gravity if self._mirror != 1.0 else np.zeros(3)
+
+    def _volumes(self, ps, vol, vol_solve) -> None:
+        """The particles' volumes V = m / (rho0 S) and the solve's V' (a wall's times
+        `_mirror`) [m^d], into the two arrays."""
+        np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=vol)
+        np.copyto(vol_solve, vol)
+        vol_solve[ps.kind != 0] *= self._mirror
+
+    @property
     def radius(self) -> float:
         return self.kernel.radius(self.h)
 
@@ -553,7 +566,6 @@ class DFSPH(Scheme):
             self.n_nb = np.zeros(n, dtype=np.int32)
             self.gap = np.zeros(n)
             self.vol_solve = np.zeros(n)
-            self.own_volume = np.ones(n)
             self.d = np.zeros(n)
             self.q = np.zeros(n)
             self.acc_p = np.zeros((n, 3))
@@ -569,7 +581,7 @@ class DFSPH(Scheme):
         cells, start, nx, ny, dim, reach = system.cell_list.args
         h = self.h
         r2 = self.radius**2
-        np.multiply(ps.mass, 1.0 / (self.rho0 * self.lattice_sum), out=self.vol)
+        self._volumes(ps, self.vol, self.vol_solve)
         self._volumes_at = ps.n
         density_factor(ps.x, ps.kind, self.wall_unknowns, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag,
                        self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap,
@@ -583,23 +595,19 @@ class DFSPH(Scheme):
                    & (self.rho_hat >= FULL_DENSITY))
         self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
-        # every iteration of this step's solves reads the neighbours and weights listed here
-        # the solve's volumes: a wall particle counts `mirror` times (mirrored walls), in both operators
-        np.copyto(self.vol_solve, self.vol)
-        self.vol_solve[~fluid] *= self._mirror
-        np.divide(self.vol, self.vol_solve, out=self.own_volume)
+        # every iteration of this step's solves reads the neighbours listed here, weighted by the solve's volumes
         self.rows.build(ps.x, fluid | self.free, self.n_nb, self.vol_solve, system.cell_list, self._dtag, self._ktag,
                         self._fac_g, h, r2)
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
-        """One solver's preconditioned conjugate residuals for the stiffnesses kappa of eq. (1)
-        (fluid and the unknown walls) that remove the predicted compression b of the current
-        velocities: A kappa = b with A kappa = -dt^2 D(a^p(kappa)) (symmetric: the pressure force
-        is the adjoint of the density's rate), b = rho^ + dt D(v) - 1 (density solver; one-sided
-        where the support is cut) or dt D(v) (divergence solver), the free-surface particles held
-        at kappa = 0; preconditioned by the diagonal dt^2 / alpha; started from the last step's
-        kappa (warm start). One product with A an iteration (A p and a^p(p) are updated from
-        A z and a^p(z)). Then v += dt a^p(kappa). Returns (iterations, mean |residual| reached,
+        """One solver's preconditioned conjugate gradients (conjugate residuals with the wall
+        unknowns) for the stiffnesses kappa of eq. (1) (fluid, and the unknown walls) that remove
+        the predicted compression b of the current velocities: A kappa = b with A kappa = -dt^2
+        D(a^p(kappa)) (symmetric: the pressure force is the adjoint of the density's rate),
+        b = rho^ + dt D(v) - 1 (density solver; one-sided where the support is cut) or dt D(v)
+        (divergence solver), the free-surface particles held at kappa = 0; preconditioned by the
+        diagonal dt^2 / alpha; started from the last step's kappa, scaled (warm start). One
+        product with A an iteration. Then v += dt a^p(kappa). Returns (iterations, mean |residual| reached,
         converged): the residual is the compression left, a fraction of rho0."""
         ps = system.particles
         kappa = ps.kappa_v if divergence else ps.kappa
@@ -721,9 +729,9 @@ class DFSPH(Scheme):
             self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0, dt_max)
         self.divergence_stats.add(*self._solve(system, self._dt, True))
         r = self.rows
-        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, self.own_volume, self._dtag, h,
-                                 self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h, *self.gravity,
-                                 self._mirror != 1.0, self.acc)
+        a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, 1.0 / self._mirror,
+                                 self._dtag, h, self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h,
+                                 *self.gravity, *self._offset_gravity, self.acc)
         dt = self._limit(_fluid_speed(ps.v, ps.kind), a2, mu, dt_max)
         _add_fluid(ps.v, self.acc, ps.kind, dt)
         self.density_stats.add(*self._solve(system, dt, False))
@@ -773,15 +781,17 @@ class DFSPH(Scheme):
         if self._volumes_at != ps.n:  # no solve yet (t = 0, or just resumed): no pressure to read
             out[:] = np.nan
             return
-        vol_h = ps.mass * (1.0 / (self.rho0 * self.lattice_sum))
-        vol = vol_h * np.where(ps.kind != 0, self._mirror, 1.0)
-        gvec = self.gravity if self._mirror != 1.0 else np.zeros(3)
-        _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, vol, vol_h, gvec, ps.mass, ps.kappa,
+        vol_h, vol = np.empty(ps.n), np.empty(ps.n)
+        self._volumes(ps, vol_h, vol)
+        _wall_forces(np.asarray(selection, dtype=np.int64), ps.x, ps.kind, vol, vol_h, self._offset_gravity, ps.mass,
+                     ps.kappa,
                      ps.kappa_v, cells, start, nx, ny, self._dtag, reach, self._ktag, self._fac_g, 1.0 / self.h,
                      self.radius**2, out)
 
     def summary_numbers(self) -> dict:
-        return {**self.density_stats.numbers("density"), **self.divergence_stats.numbers("divergence"),
+        d = self.density_stats
+        return {**d.numbers("density"), **self.divergence_stats.numbers("divergence"),
+                "density_warm_scale_mean": d.warm_total / d.steps if d.steps else 0.0,
                 "density_error": self.density_error, "divergence_error": self.divergence_error}
 
     def progress_note(self) -> str:

@@ -123,10 +123,6 @@ class SolverRows:
     def pairs(self) -> int:
         return int(self.offs[-1])
 
-    @property
-    def nbytes(self) -> int:
-        return self.offs.nbytes + self.nbrs.nbytes + self.w.nbytes
-
     def build(self, x, listed, counts, vol, cell_list, dtag, ktag, fac_g: float, h: float, r2max: float) -> None:
         """List the rows where `listed`, with counts[i] neighbours in row i (self excluded; the
         density pass's count over the same support), their weights from the volumes vol [m^d]."""
