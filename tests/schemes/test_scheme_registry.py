@@ -11,7 +11,7 @@ from lisse.schemes import SCHEMES, Scheme, register_scheme
 
 
 def test_the_registry_lists_the_built_in_schemes():
-    assert list(SCHEMES) == ["wcsph", "gas", "tvf", "multiphase", "dfsph"]
+    assert list(SCHEMES) == ["wcsph", "gas", "tvf", "multiphase", "dfsph", "iisph"]
     for name, cls in SCHEMES.items():
         assert cls.name == name and issubclass(cls, Scheme)
         assert "dynamic" in cls.wall_treatments

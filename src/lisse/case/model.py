@@ -134,7 +134,9 @@ class Case:
                       "summation density, energy equation) or multiphase (several immiscible weakly-compressible "
                       "fluids, [[phase]] tables; Colagrossi & Landrini 2003) or dfsph (experimental: an "
                       "incompressible liquid, divergence-free SPH, Bender & Koschier 2017, time steps from the "
-                      "flow's speed; docs/results.md says what it holds and what not yet); " + ", ".join(SCHEMES))
+                      "flow's speed; docs/results.md says what it holds and what not yet) or iisph (experimental: implicit "
+                      "incompressible SPH, Ihmsen et al. 2014, one relaxed Jacobi pressure solve a step on dfsph's "
+                      "building blocks); " + ", ".join(SCHEMES))
     viscosity: str = opt("artificial", "", "viscosity model: artificial (Monaghan, alpha) or laminar "
                          "(Morris et al. 1997, nu); the artificial term still acts if alpha > 0")
     nu: float = opt(0.0, "m^2/s", "kinematic viscosity of the laminar model")
@@ -159,13 +161,15 @@ class Case:
     precision: str = opt("double", "", "wcsph: precision of what the pair loops read of each particle: double, or "
                          "single (float32 rows: positions from the domain's centre, velocities, densities, "
                          "pressures; the particles' state, the sums and the time stepping stay double)")
-    density_error: float = opt(1e-4, "-", "dfsph: the density solve's tolerance, the mean compression left over "
+    density_error: float = opt(1e-4, "-", "dfsph, iisph: the density solve's tolerance, the mean compression left over "
                                "rho0 (1e-4: 0.01 %)")
     divergence_error: float = opt(1e-3, "-", "dfsph: the divergence solve's tolerance, the mean compression rate "
                                   "left times dt, over rho0 (1e-3: 0.1 %)")
-    min_iterations: int = opt(2, "", "dfsph: iterations of the density solve at least, every step")
-    max_iterations: int = opt(100, "", "dfsph: iterations of each solve at most; a step that reaches it above the "
-                              "tolerance is counted in the summary (density_unconverged_steps)")
+    min_iterations: int = opt(2, "", "dfsph, iisph: iterations of the density solve at least, every step")
+    max_iterations: int | None = opt(None, "", "dfsph, iisph: iterations of each solve at most (default: the "
+                                     "scheme's, 100 for dfsph, 1000 for iisph, whose Jacobi iterations take several "
+                                     "hundred in its first steps); a step that reaches it above the tolerance is "
+                                     "counted in the summary (density_unconverged_steps)")
     integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")

@@ -452,7 +452,7 @@ class DFSPH(Scheme):
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, density_error=case.density_error,
                    divergence_error=case.divergence_error, min_iterations=case.min_iterations,
-                   max_iterations=case.max_iterations)
+                   max_iterations=cls.max_iterations if case.max_iterations is None else case.max_iterations)
 
     @classmethod
     def validate(cls, case) -> None:
@@ -464,30 +464,31 @@ class DFSPH(Scheme):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo < v < hi:
                 bad(name, v, f"a number in ({lo:g}, {hi:g}) (a fraction of rho0)")
         lo_it, hi_it = case.min_iterations, case.max_iterations
+        hi_it = cls.max_iterations if hi_it is None else hi_it
         if isinstance(lo_it, bool) or not isinstance(lo_it, int) or lo_it < 0:
             bad("min_iterations", lo_it, "an integer >= 0")
         if isinstance(hi_it, bool) or not isinstance(hi_it, int) or hi_it < max(1, lo_it):
             bad("max_iterations", hi_it, f"an integer >= max(1, min_iterations = {lo_it})")
         if case.integrator != "leapfrog":
-            bad("integrator", case.integrator, "leapfrog (the default) with scheme = 'dfsph': the scheme takes its own "
-                "step (symplectic Euler around its pressure solves); leave integrator unset")
+            bad("integrator", case.integrator, f"leapfrog (the default) with scheme = {cls.name!r}: the scheme takes "
+                "its own step (symplectic Euler around its pressure solves); leave integrator unset")
         if case.periodic:
-            bad("periodic", list(case.periodic), "no periodic axes with scheme = 'dfsph' (not built yet)")
+            bad("periodic", list(case.periodic), f"no periodic axes with scheme = {cls.name!r} (not built yet)")
         if case.diffusivity > 0:
-            bad("diffusivity", case.diffusivity, "0 with scheme = 'dfsph' (heat conduction is not built into it yet)")
+            bad("diffusivity", case.diffusivity, f"0 with scheme = {cls.name!r} (heat conduction is not built into it yet)")
         if case.c0 is None and case.g_norm == 0 and case.alpha > 0:
             bad("c0", None, "a speed with alpha > 0 and no gravity (the artificial viscosity's scale), or alpha = 0")
         if case.bodies:
-            bad("bodies", f"{len(case.bodies)} [[body]] tables", "none with scheme = 'dfsph' (the bodies are not "
+            bad("bodies", f"{len(case.bodies)} [[body]] tables", f"none with scheme = {cls.name!r} (the bodies are not "
                 "coupled to its solves yet: use scheme = 'wcsph')")
         if case.phases:
-            bad("phases", [q.name for q in case.phases], "no [[phase]] tables with scheme = 'dfsph' (one fluid; "
+            bad("phases", [q.name for q in case.phases], f"no [[phase]] tables with scheme = {cls.name!r} (one fluid; "
                 "several phases need scheme = 'multiphase')")
         for k, b in enumerate(case.fluids):
             if b.density is not None and b.density != case.rho0:
-                bad(f"fluids[{k}].density", b.density, f"rho0 ({case.rho0}) with scheme = 'dfsph' (one phase)")
+                bad(f"fluids[{k}].density", b.density, f"rho0 ({case.rho0}) with scheme = {cls.name!r} (one phase)")
             if b.pressure is not None:
-                bad(f"fluids[{k}].pressure", b.pressure, "unset with scheme = 'dfsph' (pressure is the solver's)")
+                bad(f"fluids[{k}].pressure", b.pressure, f"unset with scheme = {cls.name!r} (pressure is the solver's)")
 
     @staticmethod
     def sound_speed(case):
@@ -654,12 +655,18 @@ class DFSPH(Scheme):
         a_total = acc.copy()  # a^p(x), kept up to date with x
         m = self.alpha * (1.0 / (dt * dt))
         n = self._n_fluid
-        if self.wall_unknowns:  # conjugate residuals
-            it, err = self._residuals(apply, x, r, m, a_total, acc, tol, least, n)
-        else:  # conjugate gradients (with Akinci's walls: the residuals let a particle through a wall)
-            it, err = self._gradients(apply, x, r, m, a_total, acc, tol, least, n)
+        it, err = self._iterate(apply, x, b, r, m, a_total, acc, tol, least, n)
         _add_fluid(ps.v, a_total, ps.kind, dt)
         return it, err, err <= tol
+
+    def _iterate(self, apply, x, b, r, m, a_total, acc, tol, least, n):
+        """The solver's iterations from x (in place) with r = b - A x, m the preconditioner's
+        diagonal (1 / A_ii), a_total = a^p(x) kept up to date, acc a^p of apply's last argument.
+        Returns (iterations, mean |r| / n)."""
+        if self.wall_unknowns:  # conjugate residuals
+            return self._residuals(apply, x, r, m, a_total, acc, tol, least, n)
+        # conjugate gradients (with Akinci's walls: the residuals let a particle through a wall)
+        return self._gradients(apply, x, r, m, a_total, acc, tol, least, n)
 
     def _residuals(self, apply, x, r, m, a_total, acc, tol, least, n):
         """Preconditioned conjugate residuals on x (in place), r = b - A x, m the preconditioner's
@@ -798,9 +805,12 @@ class DFSPH(Scheme):
         d, v = self.density_stats, self.divergence_stats
         return f"iters {d.iterations / max(d.steps, 1):.1f}+{v.iterations / max(v.steps, 1):.1f}"
 
+    @property
+    def _tolerances(self) -> str:
+        return f"density error <= {100 * self.density_error:g} %, divergence error <= {100 * self.divergence_error:g} %"
+
     def summary_line(self, case) -> str:
-        return (f"dfsph (experimental): incompressible, density error <= {100 * self.density_error:g} %, "
-                f"divergence error <= {100 * self.divergence_error:g} %")
+        return f"dfsph (experimental): incompressible, {self._tolerances}"
 
     def restored(self, ps) -> None:
         self._n = -1
@@ -816,8 +826,7 @@ class DFSPH(Scheme):
         v_col = math.sqrt(2 * case.g_norm * case.depth)
         v_exp = max(v_col, v_init, system.wall_speed)
         report.numbers.update(v_expected=v_exp)
-        report.lines.append(f"dfsph: time step from the flow speed, expected largest speed {v_exp:.3g} m/s "
+        report.lines.append(f"{self.name}: time step from the flow speed, expected largest speed {v_exp:.3g} m/s "
                             f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}); "
-                            f"tolerances: density {100 * self.density_error:g} %, divergence "
-                            f"{100 * self.divergence_error:g} %, {self.min_iterations}-{self.max_iterations} iterations")
+                            f"tolerances: {self._tolerances}, {self.min_iterations}-{self.max_iterations} iterations")
         return self._limit(v_exp, case.g_norm**2, 0.0, math.inf)
