@@ -524,21 +524,27 @@ LOBOVSKY_GAUGES = (("H1", 0.300, ("h_H1_x0.300_s01",)), ("H2", 0.865, ("h_H2_x0.
                    ("H4", 1.3625, ("h_H4_x1.3625_s01", "h_H4_x1.3625_s02")))
 
 
-def dam_break_lobovsky(ctx: Context) -> Outcome:
-    """Lobovsky et al. (2014), H = 0.3 m, in their units T = t sqrt(g / H), p / (rho g H), h / H:
-    the first impact on the lowest sensor (p > 0.5 rho g H) within 0.1 of the measured T; the
-    mean pressure of each sensor over T in [3, 5] (after the impact, the run-up's load) within
-    20 % of the measured realisation's, for the sensors whose gauge face (4 h) stays clear of
-    the floor (the others reported); water-level RMS errors at the four gauges (against the
-    mean of the two measured series where there are two) within 0.05 H over T <= 5, before the
-    wave reflected from the downstream wall comes back over the gauges, and reported over
-    T <= 7; the peak on each sensor reported beside the measured one (one realisation of a peak
-    that scatters widely over repetitions: not judged). Quick: dp = 0.01 m (30 particles over
-    H), judged only on the level inside the column (H1), an impact within the run, escapes and
-    wall crossings."""
+def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
+    """Lobovsky et al. (2014), H = 0.3 m, in their units T = t sqrt(g / H), p / (rho g H), h / H,
+    issue 19's targets: the first impact on the lowest sensor (p > 0.5 rho g H) within 3 % of
+    the measured T = 2.445; the mean pressure of sensors 1-3 over T in [2.6, 3.5] (the impact and
+    the run-up's first load) within 15 % of the measured realisation's, for the sensors whose
+    gauge face (4 h) stays clear of the floor (the others reported); water-level RMS errors at
+    the gauges x = 0.865, 1.114, 1.3625 m (against the mean of the two measured series) within
+    0.05 H over T <= 6; the means over T in [3, 5] of all four sensors, H1 and the levels over
+    T <= 7 (the wave reflected from the far wall) reported; the peak on each sensor reported
+    beside the measured one (one realisation of a peak that scatters widely over repetitions:
+    not judged). Under `scheme` (wcsph, or an incompressible one: the case `-dfsph`, `-iisph`).
+    Quick: judged only on the level inside the column (H1), an impact within the run, escapes
+    and wall crossings; wcsph at dp = 0.01 m (30 particles over H), the incompressible schemes
+    at the case's dp (0.005 m: about 2,000 steps, under a minute; at 0.01 m one particle of the
+    surge's tip crossed the far wall's first layer under either)."""
     H, g, rho0 = 0.3, 9.81, 1000.0
-    kw = dict(dp=0.01) if ctx.quick else {}
-    res, run, wall = ctx.simulate("dam-break-lobovsky", frames=10, **kw)
+    kw = dict(dp=0.01) if ctx.quick and scheme == "wcsph" else {}
+    if scheme != "wcsph":
+        kw["scheme"] = scheme
+    case_name = "dam-break-lobovsky" + ("" if scheme == "wcsph" else f"-{scheme}")
+    res, run, wall = ctx.simulate("dam-break-lobovsky", "" if scheme == "wcsph" else scheme, frames=10, **kw)
     tscale, pscale = math.sqrt(g / H), rho0 * g * H
     T = run.probes["t"] * tscale
     pres, lev = load_reference(LOBOVSKY_PRESSURE), load_reference(LOBOVSKY_LEVELS)
@@ -547,34 +553,38 @@ def dam_break_lobovsky(ctx: Context) -> Outcome:
     metrics = []
     p1 = run.probes["P1"] / pscale
     impact, impact_ref = first_above(T, p1, 0.5), first_above(Tp, pres["p_sensor1_y3mm"], 0.5)
-    metrics.append(Metric(f"P1 (y = 3 mm): first impact, T at p > 0.5 rho g H - measured {impact_ref:.3f}",
-                          abs(impact - impact_ref), 0.1 if judged else None))
+    metrics.append(Metric(f"P1 (y = 3 mm): first impact, T at p > 0.5 rho g H, error against the measured "
+                          f"{impact_ref:.3f}", abs(impact / impact_ref - 1) * 100, 3.0 if judged else None, unit="%"))
     if not judged:
         metrics.append(Metric("P1: first impact within the run (T)", impact, float(T[-1])))
     h = res.summary["h"]
-    m, mr = (T >= 3.0) & (T <= 5.0), (Tp >= 3.0) & (Tp <= 5.0)  # after the impact: the run-up's load
-    for name, col, y in LOBOVSKY_SENSORS:
-        sim, ref = run.probes[name] / pscale, pres[col]
-        mean, mean_ref = float(np.nanmean(sim[m])), float(np.nanmean(ref[mr]))
-        clear = y * 1e-3 >= 2.0 * h  # the gauge's face (4 h) clear of the floor (probes/pressure.py)
-        note = "" if clear else " (face reaches the floor: reported)"
-        metrics.append(Metric(f"{name} (y = {y} mm): mean p / (rho g H) over T in [3, 5], error against the "
-                              f"measured {mean_ref:.3f}{note}", abs(mean / mean_ref - 1) * 100,
-                              20.0 if judged and clear else None, unit="%"))
-    for name, col, y in LOBOVSKY_SENSORS:
-        metrics.append(Metric(f"{name}: peak p / (rho g H) (measured {np.nanmax(pres[col]):.2f}; reported, not "
-                              "judged)", float(np.nanmax(run.probes[name])) / pscale, None))
-    for until, judge in ((5.0, True), (7.0, False)):  # before the wave reflected from the far wall returns; with it
+    for (lo, hi), judge in (((2.6, 3.5), True), ((3.0, 5.0), False)):  # the impact and first run-up; the run-up
+        m, mr = (T >= lo) & (T <= hi), (Tp >= lo) & (Tp <= hi)
+        for k, (sensor, col, y) in enumerate(LOBOVSKY_SENSORS):
+            if judge and k == 3:  # the issue judges sensors 1-3 over the first window
+                continue
+            sim, ref = run.probes[sensor] / pscale, pres[col]
+            mean, mean_ref = float(np.nanmean(sim[m])), float(np.nanmean(ref[mr]))
+            clear = y * 1e-3 >= 2.0 * h  # the gauge's face (4 h) clear of the floor (probes/pressure.py)
+            note = "" if clear else " (face reaches the floor: reported)"
+            metrics.append(Metric(f"{sensor} (y = {y} mm): mean p / (rho g H) over T in [{lo:g}, {hi:g}], error "
+                                  f"against the measured {mean_ref:.3f}{note}", abs(mean / mean_ref - 1) * 100,
+                                  15.0 if judge and judged and clear else None, unit="%"))
+    for sensor, col, y in LOBOVSKY_SENSORS:
+        metrics.append(Metric(f"{sensor}: peak p / (rho g H) (measured {np.nanmax(pres[col]):.2f}; reported, not "
+                              "judged)", float(np.nanmax(run.probes[sensor])) / pscale, None))
+    for until, judge in ((6.0, True), (7.0, False)):  # the issue's window; with the wave reflected from the far wall
         window = Tl <= until
-        for name, x, cols in LOBOVSKY_GAUGES:
+        for gauge, x, cols in LOBOVSKY_GAUGES:
             ref = np.mean([lev[c] for c in cols], axis=0)[window]
-            sim = np.nan_to_num(np.interp(Tl[window], T, run.probes[name]), nan=0.0) / H  # a dry gauge reads 0
+            sim = np.nan_to_num(np.interp(Tl[window], T, run.probes[gauge]), nan=0.0) / H  # a dry gauge reads 0
             rms = float(np.sqrt(np.mean((sim - ref) ** 2)))
             spread = ""
             if len(cols) == 2:
                 spread = f"; the measured series differ by {np.sqrt(np.mean((lev[cols[0]] - lev[cols[1]])[window] ** 2)):.3f}"
-            metrics.append(Metric(f"{name} (x = {x:g} m): water level RMS error / H over T <= {until:g}{spread}", rms,
-                                  0.05 if judge and (judged or name == "H1") else None))
+            judge_it = judge and (gauge != "H1" if judged else gauge == "H1")
+            metrics.append(Metric(f"{gauge} (x = {x:g} m): water level RMS error / H over T <= {until:g}{spread}", rms,
+                                  0.05 if judge_it else None))
     metrics += [Metric("escaped particles", res.summary["n_escaped"], 0),
                 Metric("wall crossings", res.summary["n_wall_crossings"], 0)]
     plt = figure_module()
@@ -595,9 +605,9 @@ def dam_break_lobovsky(ctx: Context) -> Outcome:
         ax.set_xlabel("T = t sqrt(g / H)")
     axes[0, 0].legend(fontsize=8)
     axes[1, 0].legend(fontsize=8)
-    fig.suptitle(f"dam break H = 0.3 m (Lobovsky et al. 2014), dp = {res.summary['dp']:g} m")
+    fig.suptitle(f"dam break H = 0.3 m (Lobovsky et al. 2014), {scheme}, dp = {res.summary['dp']:g} m")
     fig.tight_layout()
-    return Outcome("dam-break-lobovsky", metrics, [_save(fig, ctx.figure("dam-break-lobovsky"))], _n(res), wall,
+    return Outcome(case_name, metrics, [_save(fig, ctx.figure(case_name))], _n(res), wall,
                    f"dp = {res.summary['dp']:g} m, t_end = {res.summary['t_end']:g} s",
                    "Experiment: Lobovsky et al. (2014), figs. 16 and 18 (one realisation of the impact, peak event "
                    "5). Pressure gauges read as flush-mounted gauges (the load on the wall particles behind a face of "
@@ -649,5 +659,6 @@ CASES = {
     "dam-break-lobovsky": dam_break_lobovsky, "drop-splash": drop_splash, "poiseuille": poiseuille_flow, "couette": couette_flow, "taylor-green": taylor_green, "sod": sod, "heat-1d": heat_1d, "sloshing": sloshing,
     "convergence": convergence,
     **{f"{case}-{scheme}": functools.partial(run, scheme=scheme) for scheme in ("dfsph", "iisph")
-       for case, run in (("hydrostatic", hydrostatic_incompressible), ("dam-break", dam_break_incompressible))},
+       for case, run in (("hydrostatic", hydrostatic_incompressible), ("dam-break", dam_break_incompressible),
+                         ("dam-break-lobovsky", dam_break_lobovsky))},
 }
