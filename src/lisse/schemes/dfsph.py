@@ -145,7 +145,7 @@ from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
 from .base import Scheme, register_scheme
-from .solver_rows import SolverRows
+from .solver_rows import SolverRows, dot
 from .wcsph import _vec3
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
@@ -645,8 +645,8 @@ class DFSPH(Scheme):
         else:
             ax = apply(x, self.q)
         if not divergence and not self.wall_unknowns:  # the best multiple of the warm start (module docstring)
-            den = float(x @ ax)
-            s = max(float(x @ b) / den, 0.0) if den > 0.0 else 0.0
+            den = dot(x, ax)
+            s = max(dot(x, b) / den, 0.0) if den > 0.0 else 0.0
             x *= s
             ax *= s
             acc *= s
@@ -678,10 +678,10 @@ class DFSPH(Scheme):
         acc_p = acc.copy()  # a^p(p)
         p = z.copy()
         ap = az.copy()
-        zaz = float(z @ az)
+        zaz = dot(z, az)
         while (err > tol or it < least) and it < self.max_iterations and zaz > 0.0:
             map_ = m * ap
-            den = float(ap @ map_)
+            den = dot(ap, map_)
             if not den > 0.0:
                 break
             a = zaz / den
@@ -694,7 +694,7 @@ class DFSPH(Scheme):
             if (err <= tol and it >= least) or it >= self.max_iterations:
                 break
             az = apply(z, az)
-            zaz_new = float(z @ az)
+            zaz_new = dot(z, az)
             beta = zaz_new / zaz
             zaz = zaz_new
             p *= beta
@@ -711,17 +711,17 @@ class DFSPH(Scheme):
         it = 0
         z = m * r
         p = z.copy()
-        rz = float(r @ z)
+        rz = dot(r, z)
         q = np.empty_like(r)
         while (err > tol or it < least) and it < self.max_iterations and rz > 0.0:
             q = apply(p, q)
-            pq = float(p @ q)
+            pq = dot(p, q)
             if not pq > 0.0:
                 break
             a = rz / pq
             _cg_step(a, p, q, acc, m, x, a_total, r, z)
             err = float(np.abs(r).sum()) / n
-            rz_new = float(r @ z)
+            rz_new = dot(r, z)
             _cg_direction(rz_new / rz, z, p)
             rz = rz_new
             it += 1

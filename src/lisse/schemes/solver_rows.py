@@ -111,6 +111,19 @@ def density_rate(x, v, rows, offs, nbrs, w, dtag, out):
         out[i] = s
 
 
+@njit(cache=True)
+def dot(a, b) -> float:
+    """sum_i a_i b_i in one thread, in index order (the same bits on any thread count). Why not
+    NumPy's a @ b: above about 10^4 elements it calls a multi-threaded BLAS, whose threads then
+    spin on the cores the compiled loops' threads need; on the 3D dam break at dp = 0.05 m
+    (21,612 particles, 2-core host) the first 0.15 s of dfsph took 7.7 s against 1.1 s with
+    that BLAS on one thread, every loop of the step slowed 2-4 x, not only the products."""
+    s = 0.0
+    for i in range(a.shape[0]):
+        s += a[i] * b[i]
+    return s
+
+
 class SolverRows:
     """The rows of one particle set at its current positions: `build`, then the two passes."""
 

@@ -524,6 +524,14 @@ LOBOVSKY_GAUGES = (("H1", 0.300, ("h_H1_x0.300_s01",)), ("H2", 0.865, ("h_H2_x0.
                    ("H4", 1.3625, ("h_H4_x1.3625_s01", "h_H4_x1.3625_s02")))
 
 
+def _under(name: str, scheme: str) -> tuple[str, str, dict]:
+    """A validation case run under `scheme`: its name in the report (the case's, with -scheme
+    after it for another scheme than wcsph), its run folder's tag and the case override."""
+    if scheme == "wcsph":
+        return name, "", {}
+    return f"{name}-{scheme}", scheme, {"scheme": scheme}
+
+
 def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
     """Lobovsky et al. (2014), H = 0.3 m, in their units T = t sqrt(g / H), p / (rho g H), h / H,
     issue 19's targets: the first impact on the lowest sensor (p > 0.5 rho g H) within 3 % of
@@ -540,11 +548,10 @@ def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
     at the case's dp (0.005 m: about 2,000 steps, under a minute; at 0.01 m one particle of the
     surge's tip crossed the far wall's first layer under either)."""
     H, g, rho0 = 0.3, 9.81, 1000.0
-    kw = dict(dp=0.01) if ctx.quick and scheme == "wcsph" else {}
-    if scheme != "wcsph":
-        kw["scheme"] = scheme
-    case_name = "dam-break-lobovsky" + ("" if scheme == "wcsph" else f"-{scheme}")
-    res, run, wall = ctx.simulate("dam-break-lobovsky", "" if scheme == "wcsph" else scheme, frames=10, **kw)
+    case_name, tag, kw = _under("dam-break-lobovsky", scheme)
+    if ctx.quick and scheme == "wcsph":
+        kw.update(dp=0.01)
+    res, run, wall = ctx.simulate("dam-break-lobovsky", tag, frames=10, **kw)
     tscale, pscale = math.sqrt(g / H), rho0 * g * H
     T = run.probes["t"] * tscale
     pres, lev = load_reference(LOBOVSKY_PRESSURE), load_reference(LOBOVSKY_LEVELS)
