@@ -44,7 +44,7 @@ def _operators(sim):
 def test_the_neighbour_rows_give_the_operators_summed_over_all_pairs(dfsph):
     """The step's rows against the sums over every pair of particles (a dense matrix of
     distances): a^p_i = -sum_j V_j (k_i + k_j) grad W_ij for fluid i, D_i = sum_j V_j (v_i - v_j)
-    . grad W_ij for the listed rows (the fluid and the wall unknowns), for random k and v."""
+    . grad W_ij for the unknowns' rows (the fluid and the wall unknowns), for random k and v."""
     sim = _prepared(dp=0.1)
     sc = sim.scheme
     ps, acc, rate = _operators(sim)
@@ -66,7 +66,9 @@ def test_the_neighbour_rows_give_the_operators_summed_over_all_pairs(dfsph):
     assert np.abs(acc(k)[fluid, :2] - a_ref[fluid]).max() < 1e-12 * scale
     assert np.abs(acc(k)[~fluid]).max() == 0.0
     assert np.abs(rate(v)[listed] - d_ref[listed]).max() < 1e-12 * np.abs(d_ref[listed]).max()
-    assert sc.rows.pairs == near[listed].sum()
+    # every fluid row is listed, and with the wall unknowns every wall row (the search lists them
+    # before the unknowns among them are known)
+    assert sc.wall_unknowns and sc.rows.pairs == near.sum()
 
 
 def test_the_lattice_sum_is_the_summed_density_of_a_bulk_particle():

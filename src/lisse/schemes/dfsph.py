@@ -158,31 +158,40 @@ WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours'
 
 @njit(inline="always")
 def _factor_begin(i, data):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
+    (x, kind, walls, vol, vol_s, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror, b0, room,
+     sj, sw) = data
     # sums: rho^ / fac_w, V_j grad W_ij over fluid (g) and wall (w) neighbours, sum of |V_j grad W_ij|^2
-    # over fluid ones, the neighbour count; wall particles only where they are unknowns (walls)
-    return kind[i] == 0 or walls, cells[i], x[i, 0], x[i, 1], x[i, 2], (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0)
+    # over fluid ones, the neighbour count, where row i's scratch starts; wall particles only where
+    # they are unknowns (walls)
+    return (kind[i] == 0 or walls, cells[i], x[i, 0], x[i, 1], x[i, 2],
+            (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, np.int64(i - b0) * room))
 
 
 @njit(inline="always")
 def _factor_pair(i, j, r0, r1, r2, rr, data, acc):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
+    (x, kind, walls, vol, vol_s, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror, b0, room,
+     sj, sw) = data
     kcode = len(ktag) - 1
-    s, g0, g1, g2, w0, w1, w2, s2, nn = acc
+    s, g0, g1, g2, w0, w1, w2, s2, nn, base = acc
     q = rr**0.5 * inv_h
     s += vol[j] * shape_f(kcode, q)
-    if rr < 1e-24 * r2max:
-        return s, g0, g1, g2, w0, w1, w2, s2, nn
-    f = vol[j] * fac_g * shape_dfq(kcode, q)  # V_j (dW/dr) / r
+    if rr < 1e-24 * r2max:  # the particle itself (or one at its position)
+        return s, g0, g1, g2, w0, w1, w2, s2, nn, base
+    dfq = shape_dfq(kcode, q)
+    f = vol[j] * fac_g * dfq  # V_j (dW/dr) / r
+    if nn < room:  # the row's neighbour and its weight with the solve's volume (solver_rows.py)
+        sj[base + nn] = j
+        sw[base + nn] = vol_s[j] * fac_g * dfq
     if kind[j] == 0:
-        return s, g0 + f * r0, g1 + f * r1, g2 + f * r2, w0, w1, w2, s2 + f * f * rr, nn + 1
-    return s, g0, g1, g2, w0 + f * r0, w1 + f * r1, w2 + f * r2, s2, nn + 1
+        return s, g0 + f * r0, g1 + f * r1, g2 + f * r2, w0, w1, w2, s2 + f * f * rr, nn + 1, base
+    return s, g0, g1, g2, w0 + f * r0, w1 + f * r1, w2 + f * r2, s2, nn + 1, base
 
 
 @njit(inline="always")
 def _factor_end(i, data, acc):
-    x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror = data
-    s, g0, g1, g2, w0, w1, w2, s2, nn = acc
+    (x, kind, walls, vol, vol_s, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror, b0, room,
+     sj, sw) = data
+    s, g0, g1, g2, w0, w1, w2, s2, nn, base = acc
     rho_hat[i] = s * fac_w
     # i's own stiffness moves i by -dt k_i (g + w) (eq. 1) and its fluid neighbours by
     # dt k_i V_i grad W_ij: the change of its compression is -dt^2 k_i / alpha
@@ -200,16 +209,18 @@ _factor_rows = cell_rows(_factor_begin, _factor_pair, _factor_end, fastmath=_FAS
 
 
 @njit(cache=True, parallel=True)
-def density_factor(x, kind, walls, vol, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h, r2max, rho_hat,
-                   alpha, n_nb, gap, mirror):
-    """For every fluid particle (and every wall particle where `walls`): rho^ = sum_j V_j W_ij
-    (self included), the DFSPH factor alpha [m^2] and its number of neighbours (self excluded);
-    the other wall particles keep what they held (wall_unknowns off: nothing reads them)."""
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        _factor_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                     (x, kind, walls, vol, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap, mirror))
+def density_factor(b0, b1, x, kind, walls, vol, vol_s, cells, start, nx, ny, dtag, reach, ktag, fac_w, fac_g, inv_h,
+                   r2max, rho_hat, alpha, n_nb, gap, mirror, room, sj, sw):
+    """For every fluid particle i in b0 .. b1 - 1 (and every wall particle where `walls`):
+    rho^ = sum_j V_j W_ij (self included), the DFSPH factor alpha [m^2], its number of
+    neighbours n_nb (self excluded), and its neighbour row into the scratch rows (row i at
+    (i - b0) room, its first min(n_nb, room) neighbours j and weights V'_j (dW/dr) / r with the
+    solve's volumes vol_s: solver_rows.py); the other wall particles keep what they held."""
+    for chunk in prange((b1 - b0 + ROWS - 1) // ROWS):
+        lo = b0 + np.int64(chunk) * ROWS
+        _factor_rows(lo, min(lo + ROWS, b1), x, start, nx, ny, dtag, reach, r2max,
+                     (x, kind, walls, vol, vol_s, cells, ktag, fac_w, fac_g, inv_h, r2max, rho_hat, alpha, n_nb, gap,
+                      mirror, b0, room, sj, sw))
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
@@ -584,10 +595,16 @@ class DFSPH(Scheme):
         r2 = self.radius**2
         self._volumes(ps, self.vol, self.vol_solve)
         self._volumes_at = ps.n
-        density_factor(ps.x, ps.kind, self.wall_unknowns, self.vol, cells, start, nx, ny, self._dtag, reach, self._ktag,
-                       self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat, self.alpha, self.n_nb, self.gap,
-                       self._mirror)
         fluid = ps.kind == 0
+        listed = fluid | self.wall_unknowns  # the rows the pass sums and lists
+
+        def fill(b0, b1, room, sj, sw):  # the densities, factors and neighbour rows in one search
+            density_factor(b0, b1, ps.x, ps.kind, self.wall_unknowns, self.vol, self.vol_solve, cells, start, nx, ny,
+                           self._dtag, reach, self._ktag, self._fac_w, self._fac_g, 1.0 / h, r2, self.rho_hat,
+                           self.alpha, self.n_nb, self.gap, self._mirror, room, sj, sw)
+
+        # every iteration of this step's solves reads the neighbours listed here, weighted by the solve's volumes
+        self.rows.build(fill, listed, self.n_nb)
         ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
         self._n_fluid = max(int(fluid.sum()), 1)
         # the unknowns: fluid particles, and wall particles with fluid in reach (alpha > 0); the
@@ -596,9 +613,6 @@ class DFSPH(Scheme):
                    & (self.rho_hat >= FULL_DENSITY))
         self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
-        # every iteration of this step's solves reads the neighbours listed here, weighted by the solve's volumes
-        self.rows.build(ps.x, fluid | self.free, self.n_nb, self.vol_solve, system.cell_list, self._dtag, self._ktag,
-                        self._fac_g, h, r2)
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
         """One solver's preconditioned conjugate gradients (conjugate residuals with the wall

@@ -33,39 +33,22 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from ..kernels.dispatch import shape_dfq
-from ..row_ranges import ROWS
-from ..neighbours.traversal import cell_rows, end_none
 
 _FASTMATH = {"contract", "arcp", "nsz", "afn"}  # no 'reassoc': sums in a fixed order, the same bits run to run
-
-
-@njit(inline="always")
-def _fill_begin(i, data):
-    x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, tiny = data
-    return listed[i], cells[i], x[i, 0], x[i, 1], x[i, 2], offs[i]
-
-
-@njit(inline="always")
-def _fill_pair(i, j, r0, r1, r2, rr, data, k):
-    x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, tiny = data
-    if rr < tiny or k >= offs[i + 1]:  # the particle itself (or one at its position); a full row
-        return k
-    nbrs[k] = j
-    w[k] = vol[j] * fac_g * shape_dfq(len(ktag) - 1, rr**0.5 * inv_h)
-    return k + 1
-
-
-_fill_rows = cell_rows(_fill_begin, _fill_pair, end_none, fastmath=_FASTMATH)
+BLOCK = 16384  # rows searched into the scratch rows at a time
+ROOM_START = 48  # a scratch row's entries at first (2D bulk: 28 neighbours; 3D: 113, grown at the first step)
+ROOM_SPARE = 8  # entries beyond the longest row met, when a row did not fit
 
 
 @njit(cache=True, parallel=True)
-def _fill(x, listed, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, inv_h, r2max, offs, nbrs, w):
-    n = x.shape[0]
-    for chunk in prange((n + ROWS - 1) // ROWS):
-        lo = np.int64(chunk) * ROWS
-        _fill_rows(lo, min(lo + ROWS, n), x, start, nx, ny, dtag, reach, r2max,
-                   (x, listed, vol, cells, offs, nbrs, w, ktag, fac_g, inv_h, 1e-24 * r2max))
+def _pack(b0, b1, room, offs, sj, sw, nbrs, w):
+    """Rows b0 .. b1 - 1 from the scratch rows (row i at (i - b0) room) into the list."""
+    for i in prange(b0, b1):
+        k0 = offs[i]
+        base = np.int64(i - b0) * room
+        for t in range(offs[i + 1] - k0):
+            nbrs[k0 + t] = sj[base + t]
+            w[k0 + t] = sw[base + t]
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
@@ -131,25 +114,45 @@ class SolverRows:
         self.offs = np.zeros(1, dtype=np.int64)
         self.nbrs = np.zeros(0, dtype=np.int32)
         self.w = np.zeros(0)
+        self.room = ROOM_START  # entries of a scratch row, grown to the longest row met
+        self._sj = np.zeros(0, dtype=np.int32)
+        self._sw = np.zeros(0)
 
     @property
     def pairs(self) -> int:
         return int(self.offs[-1])
 
-    def build(self, x, listed, counts, vol, cell_list, dtag, ktag, fac_g: float, h: float, r2max: float) -> None:
-        """List the rows where `listed`, with counts[i] neighbours in row i (self excluded; the
-        density pass's count over the same support), their weights from the volumes vol [m^d]."""
-        n = x.shape[0]
+    def build(self, fill, listed, counts) -> None:
+        """List the rows where `listed` from the search fill(b0, b1, room, sj, sw), which writes
+        rows b0 .. b1 - 1 into scratch rows of `room` entries (row i's neighbours j at sj[(i - b0)
+        room:], their weights in sw) and each row's length into counts (more than room where the
+        row did not fit: that block is searched again with room enough). BLOCK rows at a time, so
+        the scratch stays small at any size (2D: 28 neighbours a row, 3D: 113)."""
+        n = listed.shape[0]
         if self.offs.shape[0] != n + 1:
             self.offs = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(np.where(listed, counts, 0), out=self.offs[1:])
-        total = int(self.offs[-1])
-        if self.nbrs.shape[0] < total or self.nbrs.shape[0] > 2 * total + 1024:  # room to grow, given back if far too much
-            self.nbrs = np.empty(int(1.1 * total) + 1024, dtype=np.int32)
-            self.w = np.empty(self.nbrs.shape[0])
-        cells, start, nx, ny, dim, reach = cell_list.args
-        _fill(x, listed, vol, cells, start, nx, ny, dtag, reach, ktag, fac_g, 1.0 / h, r2max, self.offs, self.nbrs,
-              self.w)
+        offs = self.offs
+        for b0 in range(0, n, BLOCK):
+            b1 = min(b0 + BLOCK, n)
+            while True:
+                need = (b1 - b0) * self.room
+                if self._sj.shape[0] < need:
+                    self._sj = np.empty(need, dtype=np.int32)
+                    self._sw = np.empty(need)
+                fill(b0, b1, self.room, self._sj, self._sw)
+                c = np.where(listed[b0:b1], counts[b0:b1], 0)
+                longest = int(c.max(initial=0))
+                if longest <= self.room:
+                    break
+                self.room = longest + ROOM_SPARE  # a longer row than ever: this block again
+            np.cumsum(c, out=offs[b0 + 1:b1 + 1])
+            offs[b0 + 1:b1 + 1] += offs[b0]
+            total = int(offs[b1])
+            if self.nbrs.shape[0] < total:  # room to grow, kept from step to step
+                grown = int(1.25 * total) + 1024
+                self.nbrs = np.concatenate([self.nbrs[:offs[b0]], np.empty(grown - offs[b0], dtype=np.int32)])
+                self.w = np.concatenate([self.w[:offs[b0]], np.empty(grown - offs[b0])])
+            _pack(b0, b1, self.room, offs, self._sj, self._sw, self.nbrs, self.w)
 
     def pressure_acceleration(self, x, kind, k, dtag, out) -> np.ndarray:
         pressure_acceleration(x, kind, k, self.offs, self.nbrs, self.w, dtag, out)
