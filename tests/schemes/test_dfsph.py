@@ -281,7 +281,7 @@ def test_a_coarse_dam_break_follows_martin_and_moyce(dfsph, tmp_path):
     assert s["n_escaped"] == 0 and s["n_wall_crossings"] == 0 and s["mass_error"] == 0.0
     acoustic = case.t_end / (case.cfl * case.h / case.sound_speed)
     assert s["steps"] < acoustic / 10
-    assert s["density_unconverged_steps"] <= 1 and s["density_iterations_max"] <= 100
+    assert s["density_unconverged_steps"] == 0 and s["divergence_unconverged_steps"] == 0
 
 
 def test_resume_is_bit_identical(dfsph, tmp_path, interrupt_at):

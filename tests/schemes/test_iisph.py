@@ -109,7 +109,7 @@ def test_a_coarse_dam_break_follows_martin_and_moyce(tmp_path):
     assert dam_break_front_error(run.probes["t"], run.probes["front"])["rms_rel"] < 0.12
     assert s["n_escaped"] == 0 and s["n_wall_crossings"] == 0 and s["mass_error"] == 0.0
     assert s["steps"] < case.t_end / (case.cfl * case.h / case.sound_speed) / 10
-    assert s["density_unconverged_steps"] <= 2
+    assert s["density_unconverged_steps"] == 0
 
 
 def test_resume_is_bit_identical(tmp_path, interrupt_at):
@@ -137,4 +137,4 @@ def test_it_refuses_what_it_does_not_do():
         lisse.builtin_case("dam-break", scheme="iisph", boundary="ghost")
     case = lisse.builtin_case("hydrostatic", scheme="iisph", dp=0.1, density_error=2e-4, max_iterations=300)
     sc = lisse.Simulation(case).scheme
-    assert (sc.density_error, sc.max_iterations, sc.relaxation) == (2e-4, 300, 0.5)
+    assert (sc.density_error, sc.max_iterations, sc.jacobi.relaxation) == (2e-4, 300, 0.5)

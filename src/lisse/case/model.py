@@ -166,10 +166,9 @@ class Case:
     divergence_error: float = opt(1e-3, "-", "dfsph: the divergence solve's tolerance, the mean compression rate "
                                   "left times dt, over rho0 (1e-3: 0.1 %)")
     min_iterations: int = opt(2, "", "dfsph, iisph: iterations of the density solve at least, every step")
-    max_iterations: int | None = opt(None, "", "dfsph, iisph: iterations of each solve at most (default: the "
-                                     "scheme's, 100 for dfsph, 1000 for iisph, whose Jacobi iterations take several "
-                                     "hundred in its first steps); a step that reaches it above the tolerance is "
-                                     "counted in the summary (density_unconverged_steps)")
+    max_iterations: int = opt(1000, "", "dfsph, iisph: iterations of each solve at most (a released column's "
+                              "first density solves take several hundred); a step that reaches it above the "
+                              "tolerance is counted in the summary (density_unconverged_steps)")
     integrator: str = opt("leapfrog", "", "time stepping: " + ", ".join(INTEGRATORS))
     cfl: float = opt(0.2, "-", "Courant number of the adaptive time step, in (0, 1]")
     probes: tuple = opt((), "", "probes ([[probe]] tables), sampled every probe_every into probes.csv")

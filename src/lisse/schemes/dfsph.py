@@ -145,6 +145,7 @@ from ..kernels.dispatch import shape_dfq, shape_f
 from ..neighbours.traversal import cell_rows, end_vector
 from ..row_ranges import ROWS
 from .base import Scheme, register_scheme
+from .projected_jacobi import ProjectedJacobi
 from .solver_rows import SolverRows, dot
 from .wcsph import _vec3
 
@@ -429,13 +430,15 @@ class DFSPH(Scheme):
     density_error: float = 1e-4
     divergence_error: float = 1e-3
     min_iterations: int = 2
-    max_iterations: int = 100
+    max_iterations: int = 1000
     wall_unknowns: bool = False  # the wall particles beside the water as unknowns (module docstring); else Akinci's walls
     wall_mirror: bool = True  # Akinci's walls with the fluid's stiffness mirrored onto them (module docstring)
     density_stats: SolveStats = field(default_factory=SolveStats)
     divergence_stats: SolveStats = field(default_factory=SolveStats)
+    jacobi: ProjectedJacobi = field(default_factory=ProjectedJacobi)  # the density solve's solver
 
     name = "dfsph"
+    divergence_solve = True  # the velocities made divergence-free before the explicit forces (iisph: not)
     options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
                "min_iterations", "max_iterations")
     wall_treatments = ("dynamic",)
@@ -463,7 +466,7 @@ class DFSPH(Scheme):
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, density_error=case.density_error,
                    divergence_error=case.divergence_error, min_iterations=case.min_iterations,
-                   max_iterations=cls.max_iterations if case.max_iterations is None else case.max_iterations)
+                   max_iterations=case.max_iterations)
 
     @classmethod
     def validate(cls, case) -> None:
@@ -475,7 +478,6 @@ class DFSPH(Scheme):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo < v < hi:
                 bad(name, v, f"a number in ({lo:g}, {hi:g}) (a fraction of rho0)")
         lo_it, hi_it = case.min_iterations, case.max_iterations
-        hi_it = cls.max_iterations if hi_it is None else hi_it
         if isinstance(lo_it, bool) or not isinstance(lo_it, int) or lo_it < 0:
             bad("min_iterations", lo_it, "an integer >= 0")
         if isinstance(hi_it, bool) or not isinstance(hi_it, int) or hi_it < max(1, lo_it):
@@ -669,18 +671,14 @@ class DFSPH(Scheme):
         a_total = acc.copy()  # a^p(x), kept up to date with x
         m = self.alpha * (1.0 / (dt * dt))
         n = self._n_fluid
-        it, err = self._iterate(apply, x, b, r, m, a_total, acc, tol, least, n)
+        if self.wall_unknowns:  # conjugate residuals (projected Jacobi read the floor 0.6 % low)
+            it, err = self._residuals(apply, x, r, m, a_total, acc, tol, least, n)
+        elif not divergence:  # projected relaxed Jacobi (projected_jacobi.py)
+            it, err = self.jacobi.iterate(apply, x, b, r, m, a_total, acc, tol, least, self.max_iterations, n)
+        else:  # conjugate gradients (with Akinci's walls: the residuals let a particle through a wall)
+            it, err = self._gradients(apply, x, r, m, a_total, acc, tol, least, n)
         _add_fluid(ps.v, a_total, ps.kind, dt)
         return it, err, err <= tol
-
-    def _iterate(self, apply, x, b, r, m, a_total, acc, tol, least, n):
-        """The solver's iterations from x (in place) with r = b - A x, m the preconditioner's
-        diagonal (1 / A_ii), a_total = a^p(x) kept up to date, acc a^p of apply's last argument.
-        Returns (iterations, mean |r| / n)."""
-        if self.wall_unknowns:  # conjugate residuals
-            return self._residuals(apply, x, r, m, a_total, acc, tol, least, n)
-        # conjugate gradients (with Akinci's walls: the residuals let a particle through a wall)
-        return self._gradients(apply, x, r, m, a_total, acc, tol, least, n)
 
     def _residuals(self, apply, x, r, m, a_total, acc, tol, least, n):
         """Preconditioned conjugate residuals on x (in place), r = b - A x, m the preconditioner's
@@ -746,9 +744,11 @@ class DFSPH(Scheme):
         ps = system.particles
         self._prepare(system)
         h = self.h
-        if self._dt is None:  # the first step: the divergence solve takes the step the speeds and gravity allow
-            self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0, dt_max)
-        self.divergence_stats.add(*self._solve(system, self._dt, True))
+        if self.divergence_solve:
+            if self._dt is None:  # the first step: the divergence solve takes the step the speeds and gravity allow
+                self._dt = self._limit(_fluid_speed(ps.v, ps.kind), float(np.linalg.norm(self.gravity)) ** 2, 0.0,
+                                       dt_max)
+            self.divergence_stats.add(*self._solve(system, self._dt, True))
         r = self.rows
         a2, mu = explicit_forces(ps.x, ps.v, ps.kind, self.rho_hat, r.offs, r.nbrs, r.w, 1.0 / self._mirror,
                                  self._dtag, h, self.alpha_av * self.c0, self.beta, self.nu, 1e-6 * h * h,
@@ -776,12 +776,13 @@ class DFSPH(Scheme):
 
     def state(self) -> dict:
         return {"dt": self._dt, "density": vars(self.density_stats).copy(),
-                "divergence": vars(self.divergence_stats).copy()}
+                "divergence": vars(self.divergence_stats).copy(), "jacobi": self.jacobi.state()}
 
     def set_state(self, state: dict) -> None:
         self._dt = state.get("dt")
         self.density_stats = SolveStats(**state.get("density", {}))
         self.divergence_stats = SolveStats(**state.get("divergence", {}))
+        self.jacobi.set_state(state.get("jacobi", {}))
 
     # -- output, probes, checks ---------------------------------------------------------------
     def update_pressure(self, ps) -> None:
@@ -811,17 +812,21 @@ class DFSPH(Scheme):
 
     def summary_numbers(self) -> dict:
         d = self.density_stats
-        return {**d.numbers("density"), **self.divergence_stats.numbers("divergence"),
+        return {**d.numbers("density"), **(self.divergence_stats.numbers("divergence") if self.divergence_solve else {}),
                 "density_warm_scale_mean": d.warm_total / d.steps if d.steps else 0.0,
-                "density_error": self.density_error, "divergence_error": self.divergence_error}
+                "density_error": self.density_error,
+                **({"divergence_error": self.divergence_error} if self.divergence_solve else {}),
+                "relaxation": self.jacobi.omega, "lambda_max": self.jacobi.lambda_max}
 
     def progress_note(self) -> str:
         d, v = self.density_stats, self.divergence_stats
-        return f"iters {d.iterations / max(d.steps, 1):.1f}+{v.iterations / max(v.steps, 1):.1f}"
+        note = f"iters {d.iterations / max(d.steps, 1):.1f}"
+        return note + f"+{v.iterations / max(v.steps, 1):.1f}" if self.divergence_solve else note
 
     @property
     def _tolerances(self) -> str:
-        return f"density error <= {100 * self.density_error:g} %, divergence error <= {100 * self.divergence_error:g} %"
+        s = f"density error <= {100 * self.density_error:g} %"
+        return s + f", divergence error <= {100 * self.divergence_error:g} %" if self.divergence_solve else s
 
     def summary_line(self, case) -> str:
         return f"dfsph (experimental): incompressible, {self._tolerances}"
