@@ -77,44 +77,33 @@ fed back on the solve and blew up within a second. With wall unknowns: 1.003 rho
 (and the blow-up at impacts above). A wall particle's target is one-sided: walls push, never pull.
 
 Each solve finds kappa with A kappa = b, A kappa = -dt^2 D(a^p(kappa)) (symmetric, positive
-definite where the free surface holds kappa = 0), by the conjugate residual method (it lowers
-the residual at every iteration; conjugate gradients, which lower the error's energy norm
-instead, raised the residual from a good warm start and took 44 iterations a step where this
-takes 17, 28 of 253 steps of the still tank unconverged at 100 against none) preconditioned with
-the diagonal dt^2 / alpha_i of A,
+definite where the free surface holds kappa = 0), whose diagonal is dt^2 / alpha_i with
 
   alpha_i = 1 / (|sum_j V_j grad W_ij|^2 + sum_{j fluid} |V_j grad W_ij|^2)  [m^2]
 
 for a fluid particle (the DFSPH factor, Bender & Koschier 2017 eq. 9), 1 / sum_{j fluid}
 |V_j grad W_ij|^2 for a wall particle (it does not move itself); then v += dt a^p(kappa). The
 density solve's b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v* would leave
-after the step), the divergence solve's b_i = dt D_i(v); both stop when the mean |b - A kappa|
-over the fluid's count is below their tolerance (density_error, divergence_error: fractions of
+after the step), solved by relaxed Jacobi iterations projected onto kappa >= 0, as the papers
+solve it (projected_jacobi.py, which says why: conjugate gradients, used first, left tension in
+its solution, a poor warm start, 2 wall crossings at the dam break's impact and 0.65 % of noise
+in still water against 0.05 %); the divergence solve's b_i = dt D_i(v), two-sided, by conjugate
+gradients preconditioned with the diagonal (with the wall unknowns both solves by conjugate
+residuals, which lower the residual at every iteration: CG raised it from a good warm start
+and took 44 iterations a step where this takes 17). Both stop when the mean |b - A kappa| over
+the fluid's count is below their tolerance (density_error, divergence_error: fractions of
 rho0), after min_iterations (the density solve) and before max_iterations. At the free surface a
 one-sided target, as the papers clamp: particles of the surface itself (rho^ < 0.9 or fewer
 than 60 % of a bulk particle's neighbours) are held at kappa = 0; where a particle's support is
 cut by the surface (h |sum_j V_j grad W_ij| > 0.05 or rho^ < 0.995) only compression is
 corrected (b = max(b, 0)), so splashes are not pulled back. Elsewhere the target is two-sided.
-(Jacobi iterations as in the papers, with the one-sided target everywhere and Akinci's walls,
-did not hold still water: the relaxed ones took 100 iterations a step in a 41-particle-deep
-tank, the unrelaxed ones diverge with this kernel's 28 neighbours a particle.) The density solve
-starts from the last step's kappa, its negative part removed (started from its own result each
-step, the least converged smooth mode of A grew into -700 m^2/s^2 of tension in the dam break),
-at t = 0 from the hydrostatic column of the blocks that start hydrostatic, and scaled by the
-s = max(x0.b / x0.A x0, 0), the multiple of x0 with the least error in A's energy norm, which
-costs nothing (A x0 is the first residual's product). (The multiple with the least residual
-instead, (A x0).b / |A x0|^2, took 0.6 % off the still tank's floor pressure: the smooth mode
-that carries the hydrostatic pressure barely shows in the residual, so the solve never put
-it back.) With Akinci's walls the still tank is no worse for it (dp = 1/41 m, 10 s: floor gauge
-over [9, 10] s 1.0058 rho0 g H, 9.1 % noise, against 1.014 and 9.3 %; mean scale 0.93). With
-the wall unknowns the warm start is taken whole: scaled (mean scale 0.993) the tank's noise
-went from 0.76 to 1.42 %, the smooth mode again: A's energy norm weighs it little. Why: the last step's kappa holds, besides
-the smooth pressure that carries over, the correction of that step's own density error,
-(rho^ - 1) / dt^2 times a few dp^2, which the next step does not need; on the dam break at dp =
-0.0175 m (1.5 s) the unscaled warm start took 19.8 density iterations a step, a cold start 9.9
-(but 2,699 steps against about 1,900 and a particle escaped: the less converged solves leave
-faster splashes), fixed scales of 0.5 and 0.25 took 13.0 and 11.7, and this scale 11.3 (1,877
-steps, 23.6 s against 34.9 s). The divergence solve starts from 0.
+The density solve starts from the last step's kappa (non-negative), at t = 0 from the
+hydrostatic column of the blocks that start hydrostatic, scaled by s = max(x0.b / x0.A x0, 0),
+the multiple of x0 with the least error in A's energy norm, free (A x0 is the first residual's
+product; with the projected solve s averages 0.99-1.0, with CG's solutions it averaged 0.07 on
+the dam break, where it took the iterations from 19.8 a step to 11.3; with the wall unknowns the
+warm start is taken whole: scaled, the still tank's noise went from 0.76 to 1.42 %). The
+divergence solve starts from 0.
 
 One step (SPlisHSPlasH's order, one neighbour search a step): sort, densities and alpha at
 x^n; the divergence solve on v^n; the explicit forces a^n (gravity, Monaghan's artificial
