@@ -4,23 +4,20 @@ and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one
 velocities divergence-free, one removing the density error they would cause.
 
 Status: experimental (`scheme = "dfsph"`; its issue stays open). What holds (docs/results.md,
-"Incompressible SPH"), with the default mirrored
-walls: still water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge 0.9993 rho0 g H
-over t in [9, 10] s with 0.65 % of noise, 831 steps for 10 s against about 85,000, 8.4 density
-iterations a step, the water at rest within 0.044 m/s); the dam break at dp = 0.05, 0.035,
-0.025 m with no escapes and no wall crossings, at dp = 0.0175 m with 0-2 crossings and its
-front within 9.7 % RMS of Martin & Moyce (WCSPH 11.7 %) in about 2,000 steps and 9-11
-iterations a step: 0.565 x WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the
-still tank's 10 s in 0.083 x). What
-does not: the issue's 10 x (each step is about 27 passes over the neighbour rows against
-WCSPH's one); the still tank's noise of 0.5 % (0.65 %); the Lobovsky impact pressures (the
-surge reaches the far wall 0.3 T late, slowed by the artificial viscosity, and the sensors read
-noisier than WCSPH's); the wall unknowns (`wall_unknowns`) blow the dam break up at impacts
-(dp = 0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows
-than their velocities can satisfy, a near-singular matrix whose stiffnesses grow to +-10^7
-m^2/s^2 of opposite signs; softened wall rows, stricter coupling rules, an active set and wall
-stiffnesses extrapolated inside the solve are measured in docs/results.md); periodic axes,
-heat conduction, phases and rigid bodies (refused by `validate`); IISPH.
+"Incompressible SPH"), with the default mirrored walls and the projected density solve: still
+water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge within 0.09 % of rho0 g H over
+t in [9, 10] s with 0.05-0.17 % of noise, 835 steps for 10 s against about 85,000, 22 density
+iterations a step, the water at rest within 0.016 m/s); the dam break at dp = 0.0175 m with its
+front within 9.8 % RMS of Martin & Moyce (WCSPH 11.7 %) in about 1,900 steps and 6.6 density
+iterations a step: 0.41 x WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the
+still tank's 10 s in 0.12 x, the 3D dam break at dp = 0.05 m in 0.33 x). What does not: the
+issue's 10 x (2D) and 5 x (3D); 0-3 particles of the surge's tip pass the far wall's first layer
+at the impact (over runs differing in the last bits); on Lobovsky's wall the surge arrives 5 %
+late (slowed by the artificial viscosity) and the sensor 30 mm up reads a third low over the
+impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp = 0.035 m, t =
+0.72 s: a few fluid particles touching many wall unknowns give more rows than their velocities
+can satisfy, a near-singular matrix; docs/results.md); periodic axes, heat conduction, phases
+and rigid bodies (refused by `validate`). iisph.py is this scheme without the divergence solve.
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the

@@ -3,7 +3,7 @@ gradient weights, listed once a step and read by every iteration of the step's s
 
 An incompressible step (schemes/dfsph.py) solves for the stiffnesses kappa at fixed positions:
 each iteration applies the pressure acceleration and then the density's rate of it, two passes
-over every pair, 30 to 60 passes a step, all at the same positions. Row i of the list holds the
+over every pair, 15 to 60 passes a step, all at the same positions. Row i of the list holds the
 neighbours j != i with |x_i - x_j| < the support (both directions of each pair, so that a pass
 over the rows gathers and never scatters: every thread writes only its own rows, and the sums
 come in the cell rows' order, the same for any number of threads), and each neighbour's weight
@@ -12,7 +12,7 @@ come in the cell rows' order, the same for any number of threads), and each neig
 
 so that V_j grad_i W_ij = w_ij (x_i - x_j): a pass reads j, w_ij and x_j, with no search, no
 rejected candidate and no kernel evaluation. Rows are listed where `listed` says (the fluid's;
-the wall particles' too where they are unknowns of the solve); other rows are empty.
+every wall particle's too where the solve has wall unknowns); other rows are empty.
 
 Why: over cell rows a 2D pass tests about 2.9 times the particles within the support (3 x 3
 cells of the support's size) and evaluates the kernel at each neighbour. Measured on the dam
@@ -25,6 +25,14 @@ too: 1.7 ms a step over cell rows, 0.68 ms over the rows. Storage: 12 bytes a
 listed pair (an int32 index and a float64 weight): with h = 1.5 dp, about 28 neighbours a
 particle in 2D (340 bytes) and 113 in 3D (1.36 kB), built anew every step (the steps of an
 incompressible scheme move particles by up to cfl h, more than a Verlet list's skin).
+
+The list comes from the step's one neighbour search, the one that sums the densities and the
+factors (dfsph.py's density_factor): it writes each row into scratch rows of equal room, a
+block of BLOCK rows at a time (room grown to the longest row met, the block searched again when
+a row did not fit), and `build` packs them end to end. Why: the search and a second one for the
+listing took 1.49 and 1.35 ms a step of the dam break (dp = 0.0175 m); one search writing the
+rows took the whole step from 9.50 to 8.85 ms (iisph, 2 threads, old and new code paired over
+1.5 s: 0.932 x, per-turn median 0.917; 1 thread 0.960, 0.871), the same bits.
 
 Units: SI (x [m], w [1/m^2], kappa [m^2/s^2], v [m/s]).
 """
