@@ -284,12 +284,15 @@ def test_a_coarse_dam_break_follows_martin_and_moyce(dfsph, tmp_path):
     assert s["density_unconverged_steps"] == 0 and s["divergence_unconverged_steps"] == 0
 
 
-def test_resume_is_bit_identical(dfsph, tmp_path, interrupt_at):
-    """The solves' stiffnesses are particle fields of the checkpoint: a resumed run is the same run."""
+@pytest.mark.parametrize("scheme", ["dfsph", "iisph"])
+def test_resume_is_bit_identical(scheme, tmp_path, interrupt_at):
+    """The solves' stiffnesses are particle fields of the checkpoint, the Jacobi relaxation is
+    the scheme's state: a resumed run is the same run (iisph, dfsph without the divergence
+    solve, too)."""
     from lisse.errors import Interrupted
     from lisse.io.checkpoint import read_checkpoint
 
-    case = lisse.builtin_case("dam-break", scheme="dfsph", dp=0.05, t_end=0.3, frames=2, checkpoint_every=0.05)
+    case = lisse.builtin_case("dam-break", scheme=scheme, dp=0.05, t_end=0.3, frames=2, checkpoint_every=0.05)
     lisse.Simulation(case).run(tmp_path / "unbroken")
     with pytest.raises(Interrupted):
         lisse.Simulation(case).run(tmp_path / "broken", callbacks=[interrupt_at(0.15)])

@@ -1,7 +1,7 @@
 """The implicit incompressible scheme (schemes/iisph.py, registered as experimental, on dfsph's
 building blocks): its diagonal the inverse of the DFSPH factor, one projected Jacobi solve to
 its tolerance with the error it reports, still water in balance, a coarse dam break against
-Martin & Moyce, an exact resume, and the options it refuses."""
+Martin & Moyce, and the options it refuses (its exact resume: test_dfsph.py)."""
 import numpy as np
 import pytest
 
@@ -110,22 +110,6 @@ def test_a_coarse_dam_break_follows_martin_and_moyce(tmp_path):
     assert s["n_escaped"] == 0 and s["n_wall_crossings"] == 0 and s["mass_error"] == 0.0
     assert s["steps"] < case.t_end / (case.cfl * case.h / case.sound_speed) / 10
     assert s["density_unconverged_steps"] == 0
-
-
-def test_resume_is_bit_identical(tmp_path, interrupt_at):
-    from lisse.errors import Interrupted
-    from lisse.io.checkpoint import read_checkpoint
-
-    case = lisse.builtin_case("dam-break", scheme="iisph", dp=0.05, t_end=0.3, frames=2, checkpoint_every=0.05)
-    lisse.Simulation(case).run(tmp_path / "unbroken")
-    with pytest.raises(Interrupted):
-        lisse.Simulation(case).run(tmp_path / "broken", callbacks=[interrupt_at(0.15)])
-    lisse.Simulation(case, threads=1).run(tmp_path / "broken", resume=True)
-    (fa, ma, _), (fb, mb, _) = (read_checkpoint(tmp_path / r / "checkpoint.h5") for r in ("broken", "unbroken"))
-    assert ma["t"] == mb["t"] and ma["step"] == mb["step"]
-    oa, ob = np.argsort(fa["id"]), np.argsort(fb["id"])
-    for k in ("x", "v", "rho", "kappa"):
-        assert np.array_equal(fa[k][oa], fb[k][ob]), k
 
 
 def test_it_refuses_what_it_does_not_do():
