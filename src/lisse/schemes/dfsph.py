@@ -90,10 +90,17 @@ residuals, which lower the residual at every iteration: CG raised it from a good
 and took 44 iterations a step where this takes 17). Both stop when the mean |b - A kappa| over
 the fluid's count is below their tolerance (density_error, divergence_error: fractions of
 rho0), after min_iterations (the density solve) and before max_iterations. At the free surface a
-one-sided target, as the papers clamp: particles of the surface itself (rho^ < 0.9 or fewer
-than 60 % of a bulk particle's neighbours) are held at kappa = 0; where a particle's support is
-cut by the surface (h |sum_j V_j grad W_ij| > 0.05 or rho^ < 0.995) only compression is
-corrected (b = max(b, 0)), so splashes are not pulled back. Elsewhere the target is two-sided.
+one-sided target, as the papers clamp: where a particle's support is cut by the surface
+(h |sum_j V_j grad W_ij| > 0.05 or rho^ < 0.995) only compression is corrected (b = max(b, 0)),
+so splashes are not pulled back, and the projected density solve keeps kappa >= 0. Elsewhere
+the target is two-sided. Every fluid particle is an unknown; iisph (`surface_held`) holds the
+particles of the surface itself (rho^ < 0.9 or fewer than 60 % of a bulk particle's neighbours)
+at kappa = 0, as dfsph did before. Why not here: a surge-tip particle held at zero feels no
+pressure from a wall it runs into; held, the dam break left 0, 2 and 3 particles past the far
+wall's first layer in three runs differing in the last bits, unheld 0, 0 and 0, and Lobovsky's
+first impact came 3.9 % late instead of 5.2 % (P2 6.5 % off instead of 11.9 %, P3 28 % instead
+of 33 %); the still tank's floor noise rose from 0.05-0.17 % to 0.32 % (within the 0.5 %).
+Under iisph, unheld, a surface particle of the still tank reached 0.68 m/s (held: 0.11-0.16).
 The density solve starts from the last step's kappa (non-negative), at t = 0 from the
 hydrostatic column of the blocks that start hydrostatic, scaled by s = max(x0.b / x0.A x0, 0),
 the multiple of x0 with the least error in A's energy norm, free (A x0 is the first residual's
@@ -425,6 +432,7 @@ class DFSPH(Scheme):
 
     name = "dfsph"
     divergence_solve = True  # the velocities made divergence-free before the explicit forces (iisph: not)
+    surface_held = False  # every fluid particle an unknown (iisph holds the free surface's at kappa = 0)
     options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
                "min_iterations", "max_iterations")
     wall_treatments = ("dynamic",)
@@ -599,7 +607,9 @@ class DFSPH(Scheme):
         # free surface held at zero pressure: a support short of its rest density or of neighbours
         coupled = self.wall_unknowns & ((self.alpha > 0) & (self.alpha * (WALL_COUPLING * self.bulk_coupling) <= 1.0)
                    & (self.rho_hat >= FULL_DENSITY))
-        self.free = (fluid | coupled) & (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
+        self.free = fluid | coupled
+        if self.surface_held:  # the free surface's particles held at zero pressure (module docstring)
+            self.free &= (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:

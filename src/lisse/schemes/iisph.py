@@ -43,6 +43,7 @@ class IISPH(DFSPH):
 
     name = "iisph"
     divergence_solve = False
+    surface_held = True  # the free surface's particles at kappa = 0 (module docstring)
     options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "min_iterations",
                "max_iterations")
 
