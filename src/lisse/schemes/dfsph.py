@@ -5,19 +5,19 @@ velocities divergence-free, one removing the density error they would cause.
 
 Status: experimental (`scheme = "dfsph"`; its issue stays open). What holds (docs/results.md,
 "Incompressible SPH"), with the default mirrored walls and the projected density solve: still
-water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge within 0.09 % of rho0 g H over
-t in [9, 10] s with 0.05-0.17 % of noise, 835 steps for 10 s against about 85,000, 22 density
-iterations a step, the water at rest within 0.016 m/s); the dam break at dp = 0.0175 m with its
-front within 9.8 % RMS of Martin & Moyce (WCSPH 11.7 %) in about 1,900 steps and 6.6 density
-iterations a step: 0.41 x WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the
-still tank's 10 s in 0.12 x, the 3D dam break at dp = 0.05 m in 0.33 x). What does not: the
-issue's 10 x (2D) and 5 x (3D); 0-3 particles of the surge's tip pass the far wall's first layer
-at the impact (over runs differing in the last bits); on Lobovsky's wall the surge arrives 5 %
-late (slowed by the artificial viscosity) and the sensor 30 mm up reads a third low over the
-impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp = 0.035 m, t =
-0.72 s: a few fluid particles touching many wall unknowns give more rows than their velocities
-can satisfy, a near-singular matrix; docs/results.md); periodic axes, heat conduction, phases
-and rigid bodies (refused by `validate`). iisph.py is this scheme without the divergence solve.
+water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge within 0.05 % of rho0 g H over
+t in [9, 10] s with 0.32 % of noise, 829 steps for 10 s against about 85,000, 18 density
+iterations a step, the water at rest within 0.02 m/s); the dam break at dp = 0.0175 m with its
+front within 10.2 % RMS of Martin & Moyce (WCSPH 11.7 %), no particle past a wall in three runs,
+in about 1,850 steps and 6.9 density iterations a step: 0.41 x WCSPH's wall time, paired
+(benchmarks/bench_incompressible.py; the still tank's 10 s in 0.11 x, the 3D dam break at dp =
+0.05 m in 0.33 x). What does not: the issue's 10 x (2D) and 5 x (3D); on Lobovsky's wall the
+surge arrives 3.9 % late (slowed by the artificial viscosity) and the sensor 30 mm up reads 28 %
+low over the impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp =
+0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows than their
+velocities can satisfy, a near-singular matrix; docs/results.md); periodic axes, heat
+conduction, phases and rigid bodies (refused by `validate`). iisph.py is this scheme without the
+divergence solve.
 
 Densities are normalised by rho0: rho^_i = rho_i / rho0 = sum_j V_j W_ij over fluid and wall
 particles, with the volume V_j = m_j / (rho0 S) of every particle, S = dp^d sum W over the
@@ -84,7 +84,7 @@ density solve's b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v*
 after the step), solved by relaxed Jacobi iterations projected onto kappa >= 0, as the papers
 solve it (projected_jacobi.py, which says why: conjugate gradients, used first, left tension in
 its solution, a poor warm start, 2 wall crossings at the dam break's impact and 0.65 % of noise
-in still water against 0.05 %); the divergence solve's b_i = dt D_i(v), two-sided, by conjugate
+in still water against 0.05-0.17 %, the surface held at zero in both); the divergence solve's b_i = dt D_i(v), two-sided, by conjugate
 gradients preconditioned with the diagonal (with the wall unknowns both solves by conjugate
 residuals, which lower the residual at every iteration: CG raised it from a good warm start
 and took 44 iterations a step where this takes 17). Both stop when the mean |b - A kappa| over

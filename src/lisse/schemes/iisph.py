@@ -20,9 +20,11 @@ step's neighbour rows, the mirrored walls with their hydrostatic offset, the exp
 the free-surface rules and the time step.
 
 What the divergence solve adds, measured (docs/results.md): still water at rest, the still
-tank's floor noise 0.05-0.17 % under dfsph against 1.0-1.25 % here (0.375 % in one run), its
-fastest particle 0.014-0.016 m/s against 0.11-0.16 m/s (a few particles below the surface
-beside the walls); on the dam break the two take about the same iterations and time.
+tank's floor noise 0.32 % under dfsph against 1.0-1.25 % here (0.375 % in one run), its
+fastest particle 0.02 m/s against 0.11-0.16 m/s (a few particles below the surface beside the
+walls); on the dam break the two take about the same iterations and time. Here the free
+surface's particles are held at kappa = 0 (`surface_held`: unheld, a surface particle of the
+still tank reached 0.68 m/s), which dfsph does not do (dfsph.py says why).
 
 Units: SI (as dfsph.py).
 """

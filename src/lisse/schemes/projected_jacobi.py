@@ -25,8 +25,9 @@ so the warm start is poor (the least-error scale of it averaged 0.03-0.13) and C
 iterations a step on the dam break (dp = 0.0175 m), 31 on the 3D dam break (dp = 0.05 m);
 projected Jacobi's non-negative solution carries over (scale 0.99-1.0): 6.4-6.6 and 10. The
 tension also let the surge's tip through the far wall (2 to 21 particles past its first layer
-against 0-2), and in still water the projected solve leaves 0.05 % of noise on the floor gauge
-against 0.65 % (docs/results.md, "Incompressible SPH").
+against 0-2), and in still water the projected solve left 0.05-0.17 % of noise on the floor
+gauge against 0.65 % (both with dfsph's free surface held at zero pressure, as it then was;
+docs/results.md, "Incompressible SPH").
 
 Units: SI (kappa [m^2/s^2]; b and r fractions of rho0).
 """

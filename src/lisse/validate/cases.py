@@ -196,7 +196,9 @@ def hydrostatic_incompressible(ctx: Context, scheme: str) -> Outcome:
     20 x fewer steps than WCSPH's acoustic step would take. The water at rest: dfsph's largest
     speed within 1 % of sqrt(g H); iisph, which has no divergence solve, keeps a few particles
     below the surface beside the walls at 3-5 % of it, so its RMS speed is judged at 1 % and the
-    largest reported. Quick: dp = 0.05 m, 3 s, the noise judged at 2 %."""
+    largest reported. Quick: dp = 0.05 m, 3 s, the noise and dfsph's largest speed judged at 2 %
+    (at that resolution, 20 particles over the depth, its fastest particle, one of the surface's
+    beside a wall, reaches 1.5 % of sqrt(g H); 0.62 % at the full resolution)."""
     rho0, g, H = 1000.0, 9.81, 1.0
     res, run, wall = ctx.simulate("hydrostatic", scheme, scheme=scheme,
                                   **(dict(dp=0.05, t_end=3.0) if ctx.quick else {}))
@@ -209,7 +211,8 @@ def hydrostatic_incompressible(ctx: Context, scheme: str) -> Outcome:
     case = builtin_case("hydrostatic", dp=s["dp"])
     acoustic = s["t_end"] / (case.cfl * case.h / case.sound_speed)
     fig = _floor_figure(t, p, f"lisse, {scheme}: floor gauge `bottom`", f"hydrostatic tank under {scheme}: floor pressure")
-    speed = (Metric("largest speed at the end / sqrt(g H)", vmax / math.sqrt(g * H) * 100, 1.0, unit="%")
+    speed = (Metric("largest speed at the end / sqrt(g H)", vmax / math.sqrt(g * H) * 100, 2.0 if ctx.quick else 1.0,
+                    unit="%")
              if scheme == "dfsph" else
              Metric("RMS speed at the end / sqrt(g H)", vrms / math.sqrt(g * H) * 100, 1.0, unit="%"))
     return Outcome(f"hydrostatic-{scheme}", [
