@@ -546,14 +546,15 @@ def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
     T <= 7 (the wave reflected from the far wall) reported; the peak on each sensor reported
     beside the measured one (one realisation of a peak that scatters widely over repetitions:
     not judged). Under `scheme` (wcsph, or an incompressible one: the case `-dfsph`, `-iisph`).
-    Quick: judged only on the level inside the column (H1), an impact within the run, escapes
-    and wall crossings; wcsph at dp = 0.01 m (30 particles over H), the incompressible schemes
-    at the case's dp (0.005 m: about 2,000 steps, under a minute; at 0.01 m one particle of the
-    surge's tip crossed the far wall's first layer under either)."""
+    Quick: judged only on the level inside the column (H1, over the run), an impact within the
+    run, escapes and wall crossings; wcsph at dp = 0.01 m (30 particles over H), the
+    incompressible schemes at the case's dp to t = 0.6 s, past the first impact (at 0.01 m one
+    particle of the surge's tip crossed the far wall's first layer under either, the surface
+    held)."""
     H, g, rho0 = 0.3, 9.81, 1000.0
     case_name, tag, kw = _under("dam-break-lobovsky", scheme)
-    if ctx.quick and scheme == "wcsph":
-        kw.update(dp=0.01)
+    if ctx.quick:
+        kw.update(dp=0.01) if scheme == "wcsph" else kw.update(t_end=0.6)
     res, run, wall = ctx.simulate("dam-break-lobovsky", tag, frames=10, **kw)
     tscale, pscale = math.sqrt(g / H), rho0 * g * H
     T = run.probes["t"] * tscale
@@ -584,6 +585,9 @@ def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
         metrics.append(Metric(f"{sensor}: peak p / (rho g H) (measured {np.nanmax(pres[col]):.2f}; reported, not "
                               "judged)", float(np.nanmax(run.probes[sensor])) / pscale, None))
     for until, judge in ((6.0, True), (7.0, False)):  # the issue's window; with the wave reflected from the far wall
+        if until > T[-1] and not judge:  # a shorter (quick) run: judged over its own length, once
+            continue
+        until = min(until, round(float(T[-1]), 2))
         window = Tl <= until
         for gauge, x, cols in LOBOVSKY_GAUGES:
             ref = np.mean([lev[c] for c in cols], axis=0)[window]
