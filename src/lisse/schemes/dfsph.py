@@ -603,8 +603,9 @@ class DFSPH(Scheme):
         self.rows.build(fill, listed, self.n_nb)
         ps.rho[fluid] = self.rho0 * self.rho_hat[fluid]
         self._n_fluid = max(int(fluid.sum()), 1)
-        # the unknowns: fluid particles, and wall particles with fluid in reach (alpha > 0); the
-        # free surface held at zero pressure: a support short of its rest density or of neighbours
+        # the unknowns: fluid particles, and wall particles with fluid in reach (alpha > 0); where
+        # the scheme holds the free surface at zero pressure, not the particles whose support is
+        # short of its rest density or of neighbours
         coupled = self.wall_unknowns & ((self.alpha > 0) & (self.alpha * (WALL_COUPLING * self.bulk_coupling) <= 1.0)
                    & (self.rho_hat >= FULL_DENSITY))
         self.free = fluid | coupled
@@ -613,15 +614,16 @@ class DFSPH(Scheme):
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
 
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
-        """One solver's preconditioned conjugate gradients (conjugate residuals with the wall
-        unknowns) for the stiffnesses kappa of eq. (1) (fluid, and the unknown walls) that remove
-        the predicted compression b of the current velocities: A kappa = b with A kappa = -dt^2
-        D(a^p(kappa)) (symmetric: the pressure force is the adjoint of the density's rate),
+        """One solve for the stiffnesses kappa of eq. (1) (fluid, and the unknown walls) that
+        remove the predicted compression b of the current velocities: A kappa = b with A kappa =
+        -dt^2 D(a^p(kappa)) (symmetric: the pressure force is the adjoint of the density's rate),
         b = rho^ + dt D(v) - 1 (density solver; one-sided where the support is cut) or dt D(v)
-        (divergence solver), the free-surface particles held at kappa = 0; preconditioned by the
-        diagonal dt^2 / alpha; started from the last step's kappa, scaled (warm start). One
-        product with A an iteration. Then v += dt a^p(kappa). Returns (iterations, mean |residual| reached,
-        converged): the residual is the compression left, a fraction of rho0."""
+        (divergence solver), the rows outside `free` held at kappa = 0. The density solve by
+        projected relaxed Jacobi (projected_jacobi.py), started from the last step's kappa,
+        scaled (warm start); the divergence solve by conjugate gradients from 0; both by
+        conjugate residuals with the wall unknowns; preconditioned by the diagonal dt^2 / alpha.
+        One product with A an iteration. Then v += dt a^p(kappa). Returns (iterations, mean
+        |residual| reached, converged): the residual is the compression left, a fraction of rho0."""
         ps = system.particles
         kappa = ps.kappa_v if divergence else ps.kappa
         tol = self.divergence_error if divergence else self.density_error

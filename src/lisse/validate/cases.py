@@ -184,6 +184,14 @@ def dam_break(ctx: Context) -> Outcome:
 
 
 # -- the incompressible schemes (dfsph, iisph: experimental) ------------------------------------
+def _under(name: str, scheme: str) -> tuple[str, str, dict]:
+    """A validation case run under `scheme`: its name in the report (the case's, with -scheme
+    after it for another scheme than wcsph), its run folder's tag and the case override."""
+    if scheme == "wcsph":
+        return name, "", {}
+    return f"{name}-{scheme}", scheme, {"scheme": scheme}
+
+
 def _unconverged(s: dict) -> int:
     """Steps whose solves stopped above their tolerance, both solves where the scheme has two."""
     return s["density_unconverged_steps"] + s.get("divergence_unconverged_steps", 0)
@@ -200,8 +208,8 @@ def hydrostatic_incompressible(ctx: Context, scheme: str) -> Outcome:
     (at that resolution, 20 particles over the depth, its fastest particle, one of the surface's
     beside a wall, reaches 1.5 % of sqrt(g H); 0.62 % at the full resolution)."""
     rho0, g, H = 1000.0, 9.81, 1.0
-    res, run, wall = ctx.simulate("hydrostatic", scheme, scheme=scheme,
-                                  **(dict(dp=0.05, t_end=3.0) if ctx.quick else {}))
+    case_name, tag, kw = _under("hydrostatic", scheme)
+    res, run, wall = ctx.simulate("hydrostatic", tag, **kw, **(dict(dp=0.05, t_end=3.0) if ctx.quick else {}))
     s = res.summary
     t, p = run.probes["t"], run.probes["bottom"]
     late = t >= s["t_end"] - 1.0
@@ -215,7 +223,7 @@ def hydrostatic_incompressible(ctx: Context, scheme: str) -> Outcome:
                     unit="%")
              if scheme == "dfsph" else
              Metric("RMS speed at the end / sqrt(g H)", vrms / math.sqrt(g * H) * 100, 1.0, unit="%"))
-    return Outcome(f"hydrostatic-{scheme}", [
+    return Outcome(case_name, [
         Metric("floor pressure error, mean over the last 1 s", abs(float(p[late].mean()) / (rho0 * g * H) - 1) * 100,
                0.5, unit="%"),
         Metric("floor pressure standard deviation over the last 1 s / rho0 g H", float(p[late].std()) / (rho0 * g * H)
@@ -224,7 +232,7 @@ def hydrostatic_incompressible(ctx: Context, scheme: str) -> Outcome:
         Metric("steps with a solve stopped above its tolerance", _unconverged(s), 0),
         Metric(f"WCSPH's acoustic steps / {scheme}'s steps", acoustic / s["steps"], 20.0, op=">="),
         Metric("escaped particles", s["n_escaped"], 0),
-    ], [_save(fig, ctx.figure(f"hydrostatic-{scheme}"))], _n(res), wall,
+    ], [_save(fig, ctx.figure(case_name))], _n(res), wall,
         f"dp = {s['dp']:.4g} m, t_end = {s['t_end']:g} s, {s['steps']} steps, "
         f"{s['density_iterations_mean']:.1f} density iterations a step",
         f"Largest speed at the end {vmax:.3g} m/s ({vmax / math.sqrt(g * H) * 100:.2f} % of sqrt(g H)), RMS "
@@ -235,17 +243,18 @@ def dam_break_incompressible(ctx: Context, scheme: str) -> Outcome:
     """The seed's dam break under an incompressible scheme (issue 19's targets): the surge front
     within 11.7 % RMS of Martin & Moyce (WCSPH's at this dp), no escapes, no wall crossings,
     every solve within its tolerance. Quick: dp = 0.05 m, 1 s (the front judged at 12 %)."""
-    res, run, wall = ctx.simulate("dam-break", scheme, scheme=scheme, **(dict(dp=0.05, t_end=1.0) if ctx.quick else {}))
+    case_name, tag, kw = _under("dam-break", scheme)
+    res, run, wall = ctx.simulate("dam-break", tag, **kw, **(dict(dp=0.05, t_end=1.0) if ctx.quick else {}))
     s = res.summary
     err = dam_break_front_error(run.probes["t"], run.probes["front"])
     fig, ax = _front_figure(run, f"lisse, {scheme}, dp = {s['dp']:g} m", f"dam break under {scheme}: surge front")
     ax.legend()
-    return Outcome(f"dam-break-{scheme}", [
+    return Outcome(case_name, [
         Metric("front vs Martin & Moyce, RMS for T <= 3", err["rms_rel"] * 100, 12.0 if ctx.quick else 11.7, unit="%"),
         Metric("escaped particles", s["n_escaped"], 0),
         Metric("wall crossings", s["n_wall_crossings"], 0),
         Metric("steps with a solve stopped above its tolerance", _unconverged(s), 0),
-    ], [_save(fig, ctx.figure(f"dam-break-{scheme}"))], _n(res), wall,
+    ], [_save(fig, ctx.figure(case_name))], _n(res), wall,
         f"dp = {s['dp']:g} m, t_end = {s['t_end']:g} s, {s['steps']} steps, "
         f"{s['density_iterations_mean']:.1f} density iterations a step")
 
@@ -527,14 +536,6 @@ LOBOVSKY_GAUGES = (("H1", 0.300, ("h_H1_x0.300_s01",)), ("H2", 0.865, ("h_H2_x0.
                    ("H4", 1.3625, ("h_H4_x1.3625_s01", "h_H4_x1.3625_s02")))
 
 
-def _under(name: str, scheme: str) -> tuple[str, str, dict]:
-    """A validation case run under `scheme`: its name in the report (the case's, with -scheme
-    after it for another scheme than wcsph), its run folder's tag and the case override."""
-    if scheme == "wcsph":
-        return name, "", {}
-    return f"{name}-{scheme}", scheme, {"scheme": scheme}
-
-
 def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
     """Lobovsky et al. (2014), H = 0.3 m, in their units T = t sqrt(g / H), p / (rho g H), h / H,
     issue 19's targets: the first impact on the lowest sensor (p > 0.5 rho g H) within 3 % of
@@ -554,7 +555,7 @@ def dam_break_lobovsky(ctx: Context, scheme: str = "wcsph") -> Outcome:
     H, g, rho0 = 0.3, 9.81, 1000.0
     case_name, tag, kw = _under("dam-break-lobovsky", scheme)
     if ctx.quick:
-        kw.update(dp=0.01) if scheme == "wcsph" else kw.update(t_end=0.6)
+        kw.update(dict(dp=0.01) if scheme == "wcsph" else dict(t_end=0.6))
     res, run, wall = ctx.simulate("dam-break-lobovsky", tag, frames=10, **kw)
     tscale, pscale = math.sqrt(g / H), rho0 * g * H
     T = run.probes["t"] * tscale
