@@ -1,11 +1,25 @@
 import os
 import signal
 
+import numba
 import numpy as np
 import pytest
 
 import lisse
 from lisse.callbacks import Callback
+
+
+def pytest_configure(config):
+    """Under pytest-xdist (`-n N`), each worker's compiled loops get its share of the cores."""
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    if workers > 1:
+        numba.set_num_threads(max(1, numba.config.NUMBA_NUM_THREADS // workers))
+
+
+def pytest_collection_modifyitems(items):
+    """The tests marked `first` (the quick validation report) start first: with `--dist loadfile`
+    their file goes to the first worker while the others share the rest."""
+    items.sort(key=lambda item: item.get_closest_marker("first") is None)  # stable: the rest in order
 
 
 class InterruptAt(Callback):

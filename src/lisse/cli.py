@@ -43,7 +43,9 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("names", nargs="*", metavar="NAME", help="validation cases (default: all)")
     v.add_argument("--quick", action="store_true", help="reduced resolutions (a few minutes)")
     v.add_argument("--out", default="validation", help="report folder (default: validation)")
-    v.add_argument("--threads", type=int, default=None, help="threads for the compiled loops (default: all cores)")
+    v.add_argument("--threads", type=int, default=None,
+                   help="threads for the compiled loops (default: all cores, shared among the jobs)")
+    v.add_argument("--jobs", type=int, default=1, help="cases run at once, each in its own process (default: 1)")
 
     for name, what in (("plot", "a PNG snapshot of a field"), ("animate", "a GIF or MP4 of a field through the run"),
                        ("probes", "a PNG of the probe series")):

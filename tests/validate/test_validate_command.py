@@ -8,12 +8,13 @@ import pytest
 from lisse.validate.runner import CASES
 from lisse.validate.runner import validate
 
+pytestmark = pytest.mark.first  # the longest file: started first under `pytest -n auto --dist loadfile`
 
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("validation")
-    return out, validate(quick=True, out=out)
+    return out, validate(quick=True, out=out, jobs=2)  # two worker processes, as `lisse validate --jobs 2`
 
 
 def test_every_metric_passes_at_the_quick_resolutions(report):
@@ -40,6 +41,19 @@ def test_unknown_case_is_one_line_and_exit_2(tmp_path):
     r = subprocess.run([sys.executable, "-m", "lisse", "validate", "nosuch", "--out", str(tmp_path)],
                        capture_output=True, text=True)
     assert r.returncode == 2 and "nosuch" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_bad_jobs_is_one_line_and_exit_2(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "lisse", "validate", "heat-1d", "--jobs", "0", "--out", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "jobs" in r.stderr and "0" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_cases_in_one_process_and_in_two_give_the_same_metrics(tmp_path):
+    one = validate(["heat-1d", "couette"], quick=True, out=tmp_path / "one")
+    two = validate(["heat-1d", "couette"], quick=True, out=tmp_path / "two", jobs=2)
+    assert [o.case for o in two] == ["heat-1d", "couette"]  # in the order asked, whichever finished first
+    assert [[m.value for m in o.metrics] for o in one] == [[m.value for m in o.metrics] for o in two]
 
 
 def test_validating_one_case_again_keeps_the_others(report):
