@@ -17,8 +17,9 @@ def pytest_configure(config):
 
 
 def pytest_collection_modifyitems(items):
-    """The tests marked `first` (the quick validation report) start first: with `--dist loadfile`
-    their file goes to the first worker while the others share the rest."""
+    """The tests marked `first` (the quick validation report, a third of the suite's time) start
+    first: with `--dist loadfile --no-loadscope-reorder` their file is the first a worker takes,
+    while the others share the rest (xdist's own order, by tests a file, started it last)."""
     items.sort(key=lambda item: item.get_closest_marker("first") is None)  # stable: the rest in order
 
 

@@ -8,7 +8,7 @@ import pytest
 from lisse.validate.runner import CASES
 from lisse.validate.runner import validate
 
-pytestmark = pytest.mark.first  # the longest file: started first under `pytest -n auto --dist loadfile`
+pytestmark = pytest.mark.first  # the longest file: started first (tests/conftest.py)
 
 
 @pytest.fixture(scope="module")
