@@ -90,3 +90,27 @@ def test_expected_speed_replaces_the_dam_break_estimate():
     for bad in (0.0, -1.0, float("nan"), "fast"):
         with pytest.raises(lisse.CaseError, match=r"expected_speed: got .*; allowed: a finite number > 0"):
             slow.with_overrides(expected_speed=bad).validate()
+
+
+@pytest.mark.parametrize("scheme", ["dfsph", "iisph"])
+def test_an_implicit_scheme_is_estimated_at_a_run_s_iterations_not_those_from_rest(scheme):
+    """The steps the check times from rest solve many iterations; the estimate is their fixed
+    part plus at most a run's typical iterations at the product's own time (schemes/dfsph.py,
+    run_cost), with a line saying so; WCSPH's steps are taken as timed."""
+    from lisse.schemes.dfsph import TYPICAL_ITERATIONS
+
+    def figures(dp):
+        r = preflight(Simulation(lisse.builtin_case("dam-break", scheme=scheme, dp=dp, t_end=0.5)).system)
+        line = next(s for s in r.lines if s.startswith(f"{scheme}: a step"))
+        its = float(line.split("took ")[1].split(" iterations")[0])
+        fixed = float(line.split("a step ")[1].split(" us")[0])
+        per_iteration = float(line.split("and ")[1].split(" an iteration")[0])
+        return r.numbers["us_per_particle_step"], fixed, per_iteration, its
+
+    us, fixed, per_iteration, its = figures(0.025)
+    assert its > TYPICAL_ITERATIONS  # a released column at 40 particles across: more than a run's
+    assert us == pytest.approx(fixed + TYPICAL_ITERATIONS * per_iteration, rel=1e-2)  # printed to 3 digits
+    us, fixed, per_iteration, its = figures(0.05)  # coarse: few iterations, taken as timed
+    assert its < TYPICAL_ITERATIONS and us == pytest.approx(fixed + its * per_iteration, rel=1e-2)
+    wcsph = preflight(Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=0.5)).system)
+    assert not any(s.startswith("wcsph: a step") for s in wcsph.lines)

@@ -116,7 +116,9 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     r.numbers.update(dt=dt, steps=steps)
     r.lines.append(f"time step about {dt:.3g} s -> about {steps} steps for t_end = {case.t_end:g} s")
     if time_it and ps.n:
-        us = _time_steps(system) if system.scheme.set_up else None
+        us, note = _time_steps(system) if system.scheme.set_up else (None, "")
+        if note:
+            r.lines.append(note)
         if us is None:  # a system without its time stepping set up (no Simulation): the rates alone
             system.scheme.rates(ps, system.cell_list)  # compile / load from cache
             k = max(1, min(20, int(2e6 / ps.n)))
@@ -139,14 +141,16 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     return r
 
 
-def _time_steps(system) -> float:
+def _time_steps(system) -> tuple[float, str]:
     """Microseconds a particle-step of whole steps of the time loop (the scheme's step with its
     kicks and list builds, the domain check, the health check), after one untimed step that
     compiles: 3 to 20 steps, about 2 x 10^6 particle-steps. Timing the rates alone left out a
     third to a half of a small 3D run's time (dam-break-3d at 21,612 particles: 13 s estimated,
     27.7 s run). A few steps from rest seldom rebuild the Verlet list, which a moving flow does
     every 4 to 6 steps (neighbours/verlet_list.py): the time of a build over BUILD_EVERY is
-    added. The system advances by these steps: a check's own simulation, not the run's."""
+    added. An implicit scheme's steps from rest solve more than its later ones: the scheme's
+    run_cost turns the timed cost into a run's (and says how, in the note returned). The system
+    advances by these steps: a check's own simulation, not the run's."""
     bounds = system.density_bounds()
     t = 0.0
 
@@ -161,17 +165,19 @@ def _time_steps(system) -> float:
     one()
     n = max(system.particles.n, 1)
     k = max(3, min(20, int(2e6 / n)))
+    work = system.scheme.work_done()
     t0 = time.perf_counter()
     for _ in range(k):
         one()
     us = (time.perf_counter() - t0) / k / n * 1e6
+    us, note = system.scheme.run_cost(system, us, system.scheme.work_done() - work, k)
     if system.pairs is not None:  # steps from rest build the list rarely; a moving flow every BUILD_EVERY
         m = max(1, min(5, int(2e6 / n)))
         t0 = time.perf_counter()
         for _ in range(m):
             system._build_pairs()
         us += (time.perf_counter() - t0) / m / n * 1e6 / BUILD_EVERY
-    return us
+    return us, note
 
 
 def _time_probes(system) -> float:

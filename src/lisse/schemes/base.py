@@ -152,6 +152,17 @@ class Scheme:
     def restored(self, ps) -> None:
         """After a checkpoint replaced the particle fields: bring the scheme's own state up to date."""
 
+    def work_done(self) -> int:
+        """A count of the scheme's variable work so far (an implicit scheme: its solvers'
+        iterations), read by `lisse check` before and after the steps it times."""
+        return 0
+
+    def run_cost(self, system, us: float, work: int, steps: int) -> tuple[float, str]:
+        """The cost of a run's typical step [us a particle-step] from that of `steps` steps timed
+        from rest (`us`, doing `work` of work_done's count), and a note of how; an explicit
+        scheme's steps cost the same from rest as later: as timed."""
+        return us, ""
+
     def preflight(self, system, report) -> float:
         """Lines for `lisse check` about the scheme's speeds; returns the time step expected at
         rest [s] (before the diffusive limit)."""

@@ -127,6 +127,7 @@ Units: SI (x [m], v [m/s], V [m^d], alpha [m^2], kappa [m^2/s^2], p [Pa]).
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -147,6 +148,9 @@ BULK_FRACTION = 0.6  # a free-surface particle has fewer neighbours than this x 
 SURFACE_DENSITY = 0.9  # particles below it are the free surface (kappa = 0)
 FULL_DENSITY = 0.995  # with GAP: a particle whose support is complete (the solves correct it both ways)
 GAP = 0.05  # h |sum_j V_j grad W_ij| above which a particle's support is cut by a free surface
+# iterations of a run's step, for `lisse check` (run_cost): the built-in cases' means, the dam
+# break (dp = 0.0175 m, 1.5 s) 6.6-6.9 density and 1 divergence iterations, the still tank 18.5
+TYPICAL_ITERATIONS = 10
 WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours' sum |V_j grad W|^2 reaches this x a bulk one's
 
 
@@ -828,6 +832,35 @@ class DFSPH(Scheme):
 
     def summary_line(self, case) -> str:
         return f"dfsph (experimental): incompressible, {self._tolerances}"
+
+    def work_done(self) -> int:
+        return self.density_stats.iterations + self.divergence_stats.iterations
+
+    def run_cost(self, system, us: float, work: int, steps: int) -> tuple[float, str]:
+        """A step costs its fixed part (the search and rows, the forces, the kicks) and one
+        product with A (two passes over the rows) an iteration. The first steps from rest solve
+        far more than a run's later ones (the dam break: 587 iterations at the first step, a mean
+        of 37 over the first 50, 6.6-6.9 over the 1.5 s): timed as they are they made `lisse check`
+        estimate 3 x the run. Here the product is timed alone, the fixed part is what the timed
+        steps left beside their iterations, and a run's step is taken to solve as many iterations
+        as the timed ones, TYPICAL_ITERATIONS at most (coarse runs converge in fewer: the dam
+        break at dp = 0.05 m in 5-7 from rest)."""
+        rows, ps = self.rows, system.particles
+        n = max(ps.n, 1)
+        if rows.offs.shape[0] != ps.n + 1 or steps < 1:
+            return us, ""
+        k = max(3, min(50, int(2e7 / max(rows.pairs, 1))))
+        t0 = time.perf_counter()
+        for _ in range(k):
+            rows.pressure_acceleration(ps.x, ps.kind, ps.kappa, self._dtag, self.acc_p)
+            rows.density_rate(ps.x, self.acc_p, self.free, self._dtag, self.q)
+        per_iteration = (time.perf_counter() - t0) / k / n * 1e6
+        its = work / steps
+        fixed = max(us - its * per_iteration, 0.0)
+        typical = fixed + min(its, TYPICAL_ITERATIONS) * per_iteration
+        return typical, (f"{self.name}: a step {fixed:.3g} us a particle and {per_iteration:.3g} an iteration; the "
+                         f"timed steps from rest took {its:.1f} iterations each, a run's taken as at most "
+                         f"{TYPICAL_ITERATIONS} (the built-in cases' means: 8 to 19)")
 
     def restored(self, ps) -> None:
         self._n = -1

@@ -176,11 +176,14 @@ def neutral_body(ctx: Context) -> Outcome:
     """A body of the fluid's density, released at rest under water, stays where it is."""
     dp = 0.02 if ctx.quick else 0.01
     case0 = builtin_case("floating-box", dp=dp)
-    depth = 0.4 - 0.2  # the body's centre below the still surface
+    # faces on the fluid's lattice at both resolutions (multiples of 0.02 m): the box first used,
+    # 0.15 to 0.25 m, cut lattice rows at dp = 0.02 m, and the gaps so left lifted it 6.5 dp in 2 s
+    lo, hi = (0.5, 0.14), (0.7, 0.24)
+    depth = 0.4 - 0.5 * (lo[1] + hi[1])  # the body's centre below the still surface
     c0 = case0.sound_speed
     b = c0 * c0 * case0.rho0 / 7.0  # Tait's B (physics/eos.py, gamma = 7)
     rho_local = case0.rho0 * (1.0 + case0.rho0 * G * depth / b) ** (1.0 / 7.0)
-    body = Body(Box((0.5, 0.15), (0.7, 0.25)), density=rho_local)
+    body = Body(Box(lo, hi), density=rho_local)
     kw = dict(t_end=2.0) if ctx.quick else {}
     res, run, wall = ctx.simulate("floating-box", tag="neutral", dp=dp, bodies=(body,), probes=(), **kw)
     r = run.body(0)

@@ -2,9 +2,10 @@
 report, exit 0 only if every metric passed (1 otherwise; 2 for an unknown case name).
 
 With `--jobs N` the cases run in N worker processes, each with (cores / N) threads unless
-`--threads` says: most cases are small 2D runs that keep one core busy, so two processes on two
-cores finish the quick validation in about 0.6 of the time one takes (measured: see
-docs/validation.md). The longest cases start first (by their wall time in the folder's last
+`--threads` says. Why: most cases are small 2D runs whose compiled loops keep one core of two
+busy (the CI's tests, the quick validation one case after another: 20-21.5 min on 2 cores, user
+time 1.02 x real); with the quick validation in two processes and the other tests in a second
+pytest worker: 12m46s. The longest cases start first (by their wall time in the folder's last
 validation, if any), and a case that reuses another's run (the convergence study, the dam break
 at its dp) starts once that one has finished.
 
