@@ -645,10 +645,7 @@ class DFSPH(Scheme):
 
         def apply(k, out):  # A k, and a^p(k) into acc
             rows.pressure_acceleration(ps.x, ps.kind, k, dtag, acc)
-            rows.density_rate(ps.x, acc, free, dtag, out)
-            out *= -dt * dt
-            out[~free] = 0.0
-            return out
+            return rows.density_rate(ps.x, acc, free, dtag, out, -dt * dt)  # 0 outside `free`
 
         x = kappa
         if divergence:  # the divergence solve starts from 0 (warm-started it did no better)

@@ -84,9 +84,10 @@ def pressure_acceleration(x, kind, k, offs, nbrs, w, dtag, out):
 
 
 @njit(cache=True, parallel=True, fastmath=_FASTMATH)
-def density_rate(x, v, rows, offs, nbrs, w, dtag, out):
-    """D_i = sum_j w_ij (v_i - v_j) . (x_i - x_j) [1/s] over row i, for every particle where the
-    mask `rows` is true (0 elsewhere): the rate of change of rho^ / rho0 the velocities v cause."""
+def density_rate(x, v, rows, offs, nbrs, w, dtag, scale, out):
+    """scale D_i, D_i = sum_j w_ij (v_i - v_j) . (x_i - x_j) [1/s] over row i, for every particle
+    where the mask `rows` is true (0 elsewhere): the rate of change of rho^ / rho0 the velocities
+    v cause (scale: the solve's -dt^2, applied here rather than in a pass of its own)."""
     dim = len(dtag)
     for i in prange(x.shape[0]):
         s = 0.0
@@ -99,7 +100,9 @@ def density_rate(x, v, rows, offs, nbrs, w, dtag, out):
                 if dim >= 3:
                     vr += (v[i, 2] - v[j, 2]) * (x[i, 2] - x[j, 2])
                 s += w[p] * vr
-        out[i] = s
+            out[i] = scale * s
+        else:
+            out[i] = 0.0
 
 
 @njit(cache=True)
@@ -166,6 +169,6 @@ class SolverRows:
         pressure_acceleration(x, kind, k, self.offs, self.nbrs, self.w, dtag, out)
         return out
 
-    def density_rate(self, x, v, rows, dtag, out) -> np.ndarray:
-        density_rate(x, v, rows, self.offs, self.nbrs, self.w, dtag, out)
+    def density_rate(self, x, v, rows, dtag, out, scale: float = 1.0) -> np.ndarray:
+        density_rate(x, v, rows, self.offs, self.nbrs, self.w, dtag, scale, out)
         return out
