@@ -11,10 +11,16 @@ from lisse.validate.runner import validate
 pytestmark = pytest.mark.first  # the longest file: started first (tests/conftest.py)
 
 
+# The longest quick cases (floating-box-3d about 3 min on 2 cores, these others 0.5 min each),
+# started first: a fresh folder has no earlier wall times for validate to order them by.
+LONGEST = ("floating-box-3d", "dam-break-lobovsky-dfsph", "dam-break-lobovsky-iisph", "floating-box", "dam-break-3d")
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("validation")
-    return out, validate(quick=True, out=out, jobs=2)  # two worker processes, as `lisse validate --jobs 2`
+    names = sorted(CASES, key=lambda n: LONGEST.index(n) if n in LONGEST else len(LONGEST))
+    return out, validate(names, quick=True, out=out, jobs=2)  # two worker processes, as `lisse validate --jobs 2`
 
 
 def test_every_metric_passes_at_the_quick_resolutions(report):
