@@ -4,10 +4,11 @@ report, exit 0 only if every metric passed (1 otherwise; 2 for an unknown case n
 With `--jobs N` the cases run in N worker processes, each with (cores / N) threads unless
 `--threads` says. Why: most cases are small 2D runs whose compiled loops keep one core of two
 busy (the CI's tests, the quick validation one case after another: 20-21.5 min on 2 cores, user
-time 1.02 x real); with the quick validation in two processes and the other tests in a second
-pytest worker: 12m46s. The longest cases start first (by their wall time in the folder's last
-validation, if any), and a case that reuses another's run (the convergence study, the dam break
-at its dp) starts once that one has finished.
+time 1.02 x real); with the quick validation in two processes beside a second pytest worker
+for the other tests, its file and its longest cases started first: 9m32s. The longest cases
+start first (by their wall time in the folder's last validation, if any), and a case that
+reuses another's run (the convergence study, the dam break at its dp) starts once that one has
+finished.
 
 The outcomes are kept in DIR/outcomes.json: validating some cases again into the same folder (at
 the same resolution mode) replaces theirs and keeps the others', so the report always lists
