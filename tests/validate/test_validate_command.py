@@ -69,3 +69,13 @@ def test_validating_one_case_again_keeps_the_others(report):
     md = (out / "report.md").read_text()
     for case in CASES:
         assert f"## {case}" in md, case
+
+
+def test_in_two_processes_the_convergence_study_waits_for_the_dam_break_it_reuses(tmp_path):
+    """validate/runner.py's AFTER: with jobs, the convergence study starts once the dam break has
+    finished and reuses its run at the same dp instead of running it again."""
+    outcomes = validate(["convergence", "dam-break"], quick=True, out=tmp_path, jobs=2)
+    assert [o.case for o in outcomes] == ["convergence", "dam-break"]
+    runs = {p.name for p in (tmp_path / "runs").iterdir()}
+    assert "dam-break" in runs and "dam-break-dp0.035" not in runs  # the quick dam break's dp, reused
+    assert {"dam-break-dp0.07", "dam-break-dp0.05"} <= runs
