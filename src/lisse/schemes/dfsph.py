@@ -617,6 +617,12 @@ class DFSPH(Scheme):
             self.free &= (self.rho_hat >= SURFACE_DENSITY) & (self.n_nb >= self.min_neighbours)
         self.full = (self.gap <= GAP) & (self.rho_hat >= FULL_DENSITY)  # a complete support: no free surface in it
 
+    def _product(self, ps, k, out, scale: float) -> np.ndarray:
+        """One iteration's work: a^p(k) into acc_p, then scale D(a^p(k)) over the rows in `free`
+        into out (0 elsewhere); with scale = -dt^2, A k."""
+        self.rows.pressure_acceleration(ps.x, ps.kind, k, self._dtag, self.acc_p)
+        return self.rows.density_rate(ps.x, self.acc_p, self.free, self._dtag, out, scale)
+
     def _solve(self, system, dt: float, divergence: bool) -> tuple[int, float, bool]:
         """One solve for the stiffnesses kappa of eq. (1) (fluid, and the unknown walls) that
         remove the predicted compression b of the current velocities: A kappa = b with A kappa =
@@ -644,8 +650,7 @@ class DFSPH(Scheme):
         acc = self.acc_p
 
         def apply(k, out):  # A k, and a^p(k) into acc
-            rows.pressure_acceleration(ps.x, ps.kind, k, dtag, acc)
-            return rows.density_rate(ps.x, acc, free, dtag, out, -dt * dt)  # 0 outside `free`
+            return self._product(ps, k, out, -dt * dt)
 
         x = kappa
         if divergence:  # the divergence solve starts from 0 (warm-started it did no better)
@@ -849,8 +854,7 @@ class DFSPH(Scheme):
         k = max(3, min(50, int(2e7 / max(rows.pairs, 1))))
         t0 = time.perf_counter()
         for _ in range(k):
-            rows.pressure_acceleration(ps.x, ps.kind, ps.kappa, self._dtag, self.acc_p)
-            rows.density_rate(ps.x, self.acc_p, self.free, self._dtag, self.q)
+            self._product(ps, ps.kappa, self.q, 1.0)
         per_iteration = (time.perf_counter() - t0) / k / n * 1e6
         its = work / steps
         fixed = max(us - its * per_iteration, 0.0)
