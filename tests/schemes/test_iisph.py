@@ -121,4 +121,4 @@ def test_it_refuses_what_it_does_not_do():
         lisse.builtin_case("dam-break", scheme="iisph", boundary="ghost")
     case = lisse.builtin_case("hydrostatic", scheme="iisph", dp=0.1, density_error=2e-4, max_iterations=300)
     sc = lisse.Simulation(case).scheme
-    assert (sc.density_error, sc.max_iterations, sc.jacobi.relaxation) == (2e-4, 300, 0.5)
+    assert (sc.density_error, sc.max_iterations, sc.solver.relaxation) == (2e-4, 300, 0.5)

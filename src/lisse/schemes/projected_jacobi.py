@@ -100,6 +100,8 @@ class ProjectedJacobi:
     omega: float | None = None  # in use, set at the run's first solve
     lambda_max: float | None = None  # the largest eigenvalue of D^-1 A it was set from
 
+    name = "jacobi"
+
     def iterate(self, apply, x, b, r, m, a_total, acc, tol: float, least: int, most: int, n: int) -> tuple[int, float]:
         """From x (in place; r = b - A x, acc = a^p(x)), `least` to `most` iterations; apply(k,
         out) writes A k into out and a^p(k) into acc. Leaves a_total = a^p(x). Returns
@@ -117,6 +119,12 @@ class ProjectedJacobi:
             it += 1
         a_total[:] = acc
         return it, err
+
+    def numbers(self) -> dict:
+        return {"density_solver": self.name, "relaxation": self.omega, "lambda_max": self.lambda_max}
+
+    def describe(self) -> str:
+        return f"projected relaxed Jacobi (omega <= {self.relaxation:g})"
 
     def state(self) -> dict:
         return {"omega": self.omega, "lambda_max": self.lambda_max}
