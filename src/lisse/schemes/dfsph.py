@@ -123,8 +123,16 @@ fields, so a resumed run is the same run); a wall particle's is rho0 (kappa_b + 
 particles do not move by the flow; moving walls follow their motion. The wall pressure gauges
 read the load: the force of eq. (1)'s wall terms on the wall particles.
 
-Time step: dt = min(cfl h / max|v|, cfl sqrt(h / max|a|), 0.125 h^2 / nu_eff) with
-nu_eff = max(nu, alpha c0 h / (2 (d + 2))) (the artificial viscosity's kinematic viscosity).
+Time step: dt = min(2 cfl dp / max|v|, cfl sqrt(h / max|a|), 0.125 h^2 / nu_eff) with
+nu_eff = max(nu, alpha c0 h / (2 (d + 2))) (the artificial viscosity's kinematic viscosity). The
+velocity limit is Bender & Koschier's (2017, section 4: dt <= 0.4 d / max|v|, d the particle's
+diameter, dp) at the default cfl = 0.2; it was cfl h / max|v| (0.3 dp / max|v| at h = 1.5 dp),
+which took 1.33 x its steps. The force limit stays at cfl sqrt(h / |a|): still water is
+unstable above about 0.2 sqrt(h / g) (the still tank, dp = 1/41 m: at 0.22 sqrt(h / g) its
+fastest particle reached 1.5 % of sqrt(g H), at 0.25 4 %, at 0.3 and 0.4 the water churned, with
+either density solver, each wall treatment, without the artificial viscosity and with the
+tolerances 100 x tighter; it starts in the bottom corners, a velocity that changes sign and grows
+4-5 x a step).
 
 Units: SI (x [m], v [m/s], V [m^d], alpha [m^2], kappa [m^2/s^2], p [Pa]).
 """
@@ -426,6 +434,7 @@ class DFSPH(Scheme):
     rho0: float
     dim: int
     gravity: np.ndarray
+    dp: float = 0.0  # the particle spacing [m] (the velocity limit's diameter; 0: h / 1.5)
     alpha_av: float = 0.02
     beta: float = 0.0
     c0: float = 0.0
@@ -468,7 +477,7 @@ class DFSPH(Scheme):
     # -- the case ---------------------------------------------------------------------------
     @classmethod
     def from_case(cls, case, treatments) -> "DFSPH":
-        return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim,
+        return cls(kernel=get_kernel(case.kernel), h=case.h, rho0=case.rho0, dim=case.dim, dp=case.dp,
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, density_error=case.density_error,
                    divergence_error=case.divergence_error, min_iterations=case.min_iterations,
@@ -777,11 +786,11 @@ class DFSPH(Scheme):
         return dt
 
     def _limit(self, v_max: float, a2: float, mu: float, dt_max: float) -> float:
-        """dt = min(cfl h / v_max, cfl sqrt(h / |a|_max), 0.125 h^2 / nu_eff, dt_max)."""
+        """dt = min(2 cfl dp / v_max, cfl sqrt(h / |a|_max), 0.125 h^2 / nu_eff, dt_max)."""
         h, cfl = self.h, self.cfl
         dt = dt_max
-        if v_max > 0:
-            dt = min(dt, cfl * h / v_max)
+        if v_max > 0:  # Bender & Koschier's 0.4 d / v_max at cfl = 0.2 (module docstring)
+            dt = min(dt, 2.0 * cfl * (self.dp or h / 1.5) / v_max)
         if a2 > 0:
             dt = min(dt, cfl * math.sqrt(h / math.sqrt(a2)))
         nu = max(self.nu, self.alpha_av * self.c0 * h / (2 * (self.dim + 2)))
@@ -879,7 +888,7 @@ class DFSPH(Scheme):
         self._volumes_at = None
 
     def preflight(self, system, report) -> float:
-        """The step the flow's expected speed allows: cfl h / sqrt(2 g H) (the dam-break front's
+        """The step the flow's expected speed allows: 2 cfl dp / sqrt(2 g H) (the dam-break front's
         speed), or the initial speed, within the force and viscous limits."""
         case = system.case
         ps = system.particles
