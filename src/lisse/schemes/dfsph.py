@@ -4,16 +4,16 @@ and viscous fluids", IEEE TVCG 23(3):1193-1206): two pressure solves a step, one
 velocities divergence-free, one removing the density error they would cause.
 
 Status: experimental (`scheme = "dfsph"`; its issue stays open). What holds (docs/results.md,
-"Incompressible SPH"), with the default mirrored walls and the projected density solve: still
-water in balance (the hydrostatic tank, dp = 1/41 m: floor gauge within 0.05 % of rho0 g H over
-t in [9, 10] s with 0.32 % of noise, 829 steps for 10 s against about 85,000, 18 density
-iterations a step, the water at rest within 0.02 m/s); the dam break at dp = 0.0175 m with its
-front within 10.2 % RMS of Martin & Moyce (WCSPH 11.7 %), no particle past a wall in three runs,
-in about 1,850 steps and 6.9 density iterations a step: 0.41 x WCSPH's wall time, paired
-(benchmarks/bench_incompressible.py; the still tank's 10 s in 0.11 x, the 3D dam break at dp =
-0.05 m in 0.33 x). What does not: the issue's 10 x (2D) and 5 x (3D); on Lobovsky's wall the
-surge arrives 3.9 % late (slowed by the artificial viscosity) and the sensor 30 mm up reads 28 %
-low over the impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp =
+"Incompressible SPH" and "The density solve with momentum"), with the default mirrored walls
+and the projected density solve: still water in balance (the hydrostatic tank, dp = 1/41 m:
+floor gauge within 0.03 % of rho0 g H over t in [9, 10] s with 0.035 % of noise, 830 steps for
+10 s against about 85,000, 10.8 density iterations a step, the water at rest within 0.02 m/s);
+the dam break at dp = 0.0175 m with its front within 10.3 % RMS of Martin & Moyce (WCSPH
+11.7 %), no particle past a wall, in about 1,370 steps and 7.7 density iterations a step: 0.33 x
+WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the 3D dam break at dp = 0.05 m
+in 0.26 x). What does not: the issue's 10 x (2D) and 5 x (3D); on Lobovsky's wall the surge
+arrives 4.1 % late (slowed by the artificial viscosity) and the sensor 30 mm up reads 29 % low
+over the impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp =
 0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows than their
 velocities can satisfy, a near-singular matrix; docs/results.md); periodic axes, heat
 conduction, phases and rigid bodies (refused by `validate`). iisph.py is this scheme without the
