@@ -114,3 +114,20 @@ def test_an_implicit_scheme_is_estimated_at_a_run_s_iterations_not_those_from_re
     assert its < TYPICAL_ITERATIONS and us == pytest.approx(fixed + its * per_iteration, rel=1e-2)
     wcsph = preflight(Simulation(lisse.builtin_case("dam-break", dp=0.05, t_end=0.5)).system)
     assert not any(s.startswith("wcsph: a step") for s in wcsph.lines)
+
+
+def test_deep_still_water_under_dfsph_is_noted_with_the_cfl_it_needs():
+    """Still water deeper than about 30 h is unstable under dfsph at the default cfl (its step at
+    rest, the force limit, is above 1.1 h / sqrt(g H)); the check says so and names the cfl that
+    holds it (the 6 m tank at that cfl: tests/schemes/test_dfsph.py). The built-in still tank
+    (1 m, 27 h) is not noted."""
+    from lisse.case import FluidBlock, Wall
+    from lisse.geometry import Box, Tank
+
+    def lines(**kw):
+        return preflight(Simulation(lisse.builtin_case("hydrostatic", scheme="dfsph", t_end=0.1, **kw)).system).lines
+
+    assert not any(s.startswith("note: still water") for s in lines())
+    deep = lines(dp=0.05, fluids=(FluidBlock(Box((0.0, 0.0), (1.0, 6.0))),), walls=(Wall(Tank((0.0, 0.0), (1.0, 6.2))),))
+    note = next(s for s in deep if s.startswith("note: still water"))
+    assert "6 m deep (80 h)" in note and f"use cfl <= {math.sqrt(0.075 / 6.0):.3g} (1 h / sqrt(g H))" in note

@@ -4,6 +4,8 @@ divergence-free flow) and equal and opposite with the walls (momentum), the solv
 symmetric and positive with the wall particles' rows, the density prediction of second order,
 one solve to its tolerance on a still column, still water in balance, a coarse dam break
 against Martin & Moyce, and an exact resume."""
+import math
+
 import numpy as np
 import pytest
 
@@ -327,3 +329,23 @@ def test_its_solver_options_come_from_the_case(dfsph):
     sc = lisse.Simulation(case).scheme
     assert (sc.density_error, sc.divergence_error, sc.min_iterations, sc.max_iterations) == (2e-5, 5e-4, 3, 40)
     assert sc.wall_mirror and not sc.wall_unknowns
+
+
+@pytest.mark.parametrize("named", [True, False])
+def test_deep_still_water_holds_at_the_cfl_the_check_names(dfsph, named):
+    """Still water 6 m deep (80 h at dp = 0.05 m) under dfsph: at the cfl that `lisse check`
+    names for it (sqrt(h / H), tests/test_check.py) its fastest particle stays within 2 % of
+    sqrt(g H) over 1.5 s (0.4-1.5 % measured); at the default cfl, whose step at rest is 1.8 h /
+    sqrt(g H), the water churns (4-30 %): the pressure level's own stiffness (dfsph.py)."""
+    from lisse.case import FluidBlock, Wall
+    from lisse.geometry import Box, Tank
+
+    depth, dp = 6.0, 0.05
+    kw = dict(cfl=math.sqrt(1.5 * dp / depth)) if named else {}
+    case = lisse.builtin_case("hydrostatic", scheme="dfsph", dp=dp, t_end=1.5, frames=1, **kw,
+                              fluids=(FluidBlock(Box((0.0, 0.0), (1.0, depth))),),
+                              walls=(Wall(Tank((0.0, 0.0), (1.0, depth + 0.2))),))
+    res = lisse.Simulation(case).run(None, progress=False)
+    ps = res.system.particles
+    fastest = np.sqrt((ps.v[ps.kind == 0] ** 2).sum(axis=1)).max() / np.sqrt(9.81 * depth)
+    assert (fastest < 0.02) == named, fastest

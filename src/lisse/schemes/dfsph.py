@@ -127,12 +127,22 @@ Time step: dt = min(2 cfl dp / max|v|, cfl sqrt(h / max|a|), 0.125 h^2 / nu_eff)
 nu_eff = max(nu, alpha c0 h / (2 (d + 2))) (the artificial viscosity's kinematic viscosity). The
 velocity limit is Bender & Koschier's (2017, section 4: dt <= 0.4 d / max|v|, d the particle's
 diameter, dp) at the default cfl = 0.2; it was cfl h / max|v| (0.3 dp / max|v| at h = 1.5 dp),
-which took 1.33 x its steps. The force limit stays at cfl sqrt(h / |a|): still water is
-unstable above about 0.2 sqrt(h / g) (the still tank, dp = 1/41 m: at 0.22 sqrt(h / g) its
-fastest particle reached 1.5 % of sqrt(g H), at 0.25 4 %, at 0.3 and 0.4 the water churned, with
-either density solver, each wall treatment, without the artificial viscosity and with the
-tolerances 100 x tighter; it starts in the bottom corners, a velocity that changes sign and grows
-4-5 x a step).
+which took 1.33 x its steps. The force limit stays at cfl sqrt(h / |a|), and still water
+is unstable at steps above 1.05-1.3 h / sqrt(g H), H its depth: the pressure level itself is a
+stiffness of the particles' arrangement (the pair term (kappa_i + kappa_j) grad W_ij does not
+vanish on a displaced lattice, and the solve, which fixes the density, does not see it), whose
+waves run at about sqrt(kappa) = sqrt(p / rho0). Measured (2D tanks 1 m wide, 3 s): H = 1 m at
+dp = 1/41 m quiet at 0.0122 s (the default, 1.04 h / sqrt(g H)), its fastest particle at 1.5 % of
+sqrt(g H) at 1.15 and 4 % at 1.31, churning at 1.5; H = 0.25 m quiet to 1.29, churning at 1.45;
+H = 3 m at dp = 0.05 m noisy at 1.09, quiet at 0.98; with either density solver, each wall
+treatment, without the artificial viscosity and with the tolerances 100 x tighter, starting in
+the bottom corners with a velocity that changes sign and grows 2-5 x a step. So still water
+deeper than about 30 h churns at the default cfl (a 3 m tank at dp = 1/41 m: 6 m/s after 0.15
+s); `lisse check` notes it with the cfl that holds it, sqrt(h / H) (preflight, DEEP_WATER). A
+limit dt <= C h / sqrt(g H) in the step was tried and not kept: at C = 0.9 and 1.0 it shortened
+the built-in still tank's steps by 4-14 % and its floor noise rose from 0.035 % to 0.8-1.9 %
+(that tank's quiet is sensitive to its step), and taken from the solve's largest kappa instead
+of g H it shortened the dam break's steps at impacts and left a particle past a wall.
 
 Units: SI (x [m], v [m/s], V [m^d], alpha [m^2], kappa [m^2/s^2], p [Pa]).
 """
@@ -166,6 +176,9 @@ GAP = 0.05  # h |sum_j V_j grad W_ij| above which a particle's support is cut by
 TYPICAL_ITERATIONS = 10
 # the density solve's solvers by name (the case's density_solver): one problem, one solution (kappa >= 0)
 DENSITY_SOLVERS = {c.name: c for c in (AcceleratedProjection, ProjectedJacobi)}
+# still water is unstable at steps above 1.05-1.3 h / sqrt(g H) (docs/results.md, "The density
+# solve with momentum"); `lisse check` notes a case whose step at rest is above this x h / sqrt(g H)
+DEEP_WATER = 1.1
 WALL_COUPLING = 0.1  # a wall particle is an unknown where its fluid neighbours' sum |V_j grad W|^2 reaches this x a bulk one's
 
 
@@ -900,4 +913,11 @@ class DFSPH(Scheme):
         report.lines.append(f"{self.name}: time step from the flow speed, expected largest speed {v_exp:.3g} m/s "
                             f"(sqrt(2 g H) = {v_col:.3g}, initial {v_init:.3g}, walls {system.wall_speed:.3g}); "
                             f"tolerances: {self._tolerances}, {self.min_iterations}-{self.max_iterations} iterations")
+        rest = self.cfl * math.sqrt(self.h / case.g_norm) if case.g_norm > 0 else 0.0  # the force limit in still water
+        stable = DEEP_WATER * self.h / math.sqrt(case.g_norm * case.depth) if case.g_norm > 0 else math.inf
+        if rest > stable:
+            report.lines.append(f"note: still water {case.depth:.3g} m deep ({case.depth / self.h:.0f} h) is unstable "
+                                f"under {self.name} at this cfl (its step at rest, {rest:.3g} s, is above "
+                                f"{DEEP_WATER:g} h / sqrt(g H) = {stable:.3g} s: the pressure level's own stiffness, "
+                                f"docs/results.md); use cfl <= {math.sqrt(self.h / case.depth):.3g} (1 h / sqrt(g H))")
         return self._limit(v_exp, case.g_norm**2, 0.0, math.inf)
