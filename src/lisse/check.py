@@ -57,6 +57,13 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
     walls = f"{n_wall} wall ({system.describe_walls()})"
     r.lines.append(f"particles: {n_fluid} fluid, {walls}, {ps.n} in all")
 
+    lo, hi = system.domain
+    x = ps.x[:, :dim]
+    outside = int(np.sum(np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)))
+    if outside:  # refused; the neighbour checks would count the particles piled at the domain's edge (slow)
+        r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
+        return r
+
     # resolution rule: neighbours within the support of a particle in the bulk, self included
     nb = system.bulk_neighbours + 1
     need = MIN_NEIGHBOURS[dim]
@@ -89,11 +96,6 @@ def preflight(system: System, evaluations_per_step: int = 1, time_it: bool = Tru
         if isinstance(w, Tank) and w.layers is not None and w.layers < system.layers:
             r.problems.append(f"walls[{k}]: {w.layers} layers of wall particles are thinner than the kernel support "
                               f"({system.layers} needed): fluid would feel through the wall")
-    lo, hi = system.domain
-    x = ps.x[:, :dim]
-    outside = int(np.sum(np.any((x < lo) | (x > hi), axis=1) & (ps.kind == FLUID)))
-    if outside:
-        r.problems.append(f"{outside} fluid particles lie outside the domain {lo.tolist()} .. {hi.tolist()}")
     inside = 0
     for w in (wall.body for wall in case.solids):
         hit = w.penetrated(ps.x, dp) if isinstance(w, Tank) else w.contains(ps.x)

@@ -36,6 +36,7 @@ from .schemes import SCHEMES
 
 MAX_PARTICLES = 5e7  # about 20 GiB of particle data
 MAX_CELLS = 2e8
+SAMPLES = 4_000_000  # points along the vertical lines of one chunk of _column_pressure (about 100 MB)
 
 
 def treatments_of(case: Case) -> list:
@@ -262,11 +263,15 @@ class System:
         so layers and inclusions (a bubble in a pool) start in balance."""
         case, dim = self.case, self.dim
         phases = self.scheme.phases
+        p = np.zeros(len(pts))
+        if case.g_norm == 0 or len(pts) == 0:  # no weight: no hydrostatic pressure
+            return p
         top = max(float(b.shape.hi[-1]) for b in case.fluids)
         dz = self.dp / 8
-        p = np.zeros(len(pts))
-        for lo in range(0, len(pts), 4096):
-            sub = pts[lo: lo + 4096]
+        n_line = int(np.ceil((top - pts[:, -1].min()) / dz)) + 1
+        rows = max(1, min(4096, SAMPLES // n_line))  # points a chunk, its samples bounded (memory)
+        for lo in range(0, len(pts), rows):
+            sub = pts[lo: lo + rows]
             n_s = int(np.ceil((top - sub[:, -1].min()) / dz)) + 1
             zs = np.arange(n_s) * dz + 0.5 * dz
             line = np.repeat(sub[:, None, :], n_s, axis=1)
@@ -279,7 +284,7 @@ class System:
                 inside = above & ~taken & b.shape.contains(flat)
                 w[inside] = phases.rho0[phases.index(b.phase)]
                 taken |= inside
-            p[lo: lo + 4096] = case.g_norm * dz * w.reshape(len(sub), n_s).sum(axis=1)
+            p[lo: lo + rows] = case.g_norm * dz * w.reshape(len(sub), n_s).sum(axis=1)
         return p
 
     def _nearest_inside(self, pts, shape) -> np.ndarray:

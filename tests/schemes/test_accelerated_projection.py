@@ -77,12 +77,12 @@ def test_a_warm_start_at_the_solution_stops_at_once():
 
 def test_the_case_chooses_the_solver():
     assert set(DENSITY_SOLVERS) == {"accelerated", "jacobi"}
-    for scheme, default, other in (("dfsph", AcceleratedProjection, "jacobi"), ("iisph", ProjectedJacobi, "accelerated")):
+    for scheme in ("dfsph", "iisph"):
         assert isinstance(lisse.Simulation(lisse.builtin_case("hydrostatic", scheme=scheme, dp=0.1)).scheme.solver,
-                          default)
-        case = lisse.builtin_case("hydrostatic", scheme=scheme, dp=0.1, density_solver=other)
-        assert isinstance(lisse.Simulation(case).scheme.solver, DENSITY_SOLVERS[other])
+                          ProjectedJacobi)
+        case = lisse.builtin_case("hydrostatic", scheme=scheme, dp=0.1, density_solver="accelerated")
+        assert isinstance(lisse.Simulation(case).scheme.solver, AcceleratedProjection)
     with pytest.raises(CaseError, match="density_solver: got 'cg'; allowed: 'accelerated', 'jacobi'"):
         lisse.builtin_case("hydrostatic", scheme="dfsph", density_solver="cg")
-    with pytest.raises(CaseError, match="density_solver: got 'jacobi'; allowed: the default .* an option of dfsph"):
-        lisse.builtin_case("hydrostatic", density_solver="jacobi")  # a WCSPH case
+    with pytest.raises(CaseError, match="density_solver: got 'accelerated'; allowed: the default .* an option of dfsph"):
+        lisse.builtin_case("hydrostatic", density_solver="accelerated")  # a WCSPH case

@@ -166,10 +166,9 @@ class Case:
                                "rho0 (1e-4: 0.01 %)")
     divergence_error: float = opt(1e-3, "-", "dfsph: the divergence solve's tolerance, the mean compression rate "
                                   "left times dt, over rho0 (1e-3: 0.1 %)")
-    density_solver: str | None = opt(None, "", "dfsph, iisph: the density solve's iterations, accelerated "
-                                     "(projected gradients with Nesterov's momentum) or jacobi (projected relaxed "
-                                     "Jacobi, the papers'), the same solution (kappa >= 0); default: the scheme's "
-                                     "(dfsph: accelerated, iisph: jacobi)")
+    density_solver: str = opt("jacobi", "", "dfsph, iisph: the density solve's iterations, jacobi (projected "
+                              "relaxed Jacobi, the papers') or accelerated (projected gradients with Nesterov's "
+                              "momentum: fewer iterations, noisier still water), the same solution (kappa >= 0)")
     min_iterations: int = opt(2, "", "dfsph, iisph: iterations of the density solve at least, every step")
     max_iterations: int = opt(1000, "", "dfsph, iisph: iterations of each solve at most (a released column's "
                               "first density solves take several hundred); a step that reaches it above the "

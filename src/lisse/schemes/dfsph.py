@@ -6,14 +6,15 @@ velocities divergence-free, one removing the density error they would cause.
 Status: experimental (`scheme = "dfsph"`; its issue stays open). What holds (docs/results.md,
 "Incompressible SPH" and "The density solve with momentum"), with the default mirrored walls
 and the projected density solve: still water in balance (the hydrostatic tank, dp = 1/41 m:
-floor gauge within 0.03 % of rho0 g H over t in [9, 10] s with 0.035 % of noise, 830 steps for
-10 s against about 85,000, 10.8 density iterations a step, the water at rest within 0.02 m/s);
-the dam break at dp = 0.0175 m with its front within 10.3 % RMS of Martin & Moyce (WCSPH
-11.7 %), no particle past a wall, in about 1,370 steps and 7.7 density iterations a step: 0.33 x
-WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the 3D dam break at dp = 0.05 m
-in 0.26 x). What does not: the issue's 10 x (2D) and 5 x (3D); on Lobovsky's wall the surge
-arrives 4.1 % late (slowed by the artificial viscosity) and the sensor 30 mm up reads 29 % low
-over the impact; the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp =
+floor gauge within 0.05 % of rho0 g H over t in [9, 10] s with 0.32 % of noise, 0.07-0.33 % at
+cfl 0.19-0.21, 829 steps for 10 s against about 85,000, 18.5 density iterations a step, the
+water at rest within 0.02 m/s); the dam break at dp = 0.0175 m with its front within 10.2 % RMS
+of Martin & Moyce (WCSPH 11.7 %), no particle past a wall, in about 1,420 steps and 11 density
+iterations a step: 0.36 x WCSPH's wall time, paired (benchmarks/bench_incompressible.py; the 3D
+dam break at dp = 0.05 m in 0.27 x). What does not: the issue's 10 x (2D) and 5 x (3D); on
+Lobovsky's wall the surge arrives 4.0 % late (slowed by the artificial viscosity) and the sensor
+30 mm up reads 27 % low over the impact; still water deeper than about 30 h at the default cfl
+(below: `lisse check` names the cfl it needs); the wall unknowns (`wall_unknowns`) blow the dam break up at impacts (dp =
 0.035 m, t = 0.72 s: a few fluid particles touching many wall unknowns give more rows than their
 velocities can satisfy, a near-singular matrix; docs/results.md); periodic axes, heat
 conduction, phases and rigid bodies (refused by `validate`). iisph.py is this scheme without the
@@ -81,11 +82,13 @@ definite where the free surface holds kappa = 0), whose diagonal is dt^2 / alpha
 for a fluid particle (the DFSPH factor, Bender & Koschier 2017 eq. 9), 1 / sum_{j fluid}
 |V_j grad W_ij|^2 for a wall particle (it does not move itself); then v += dt a^p(kappa). The
 density solve's b_i = rho^_i + dt D_i(v*) - 1 (the compression the velocities v* would leave
-after the step), solved on kappa >= 0 (a bound-constrained quadratic programme) by projected
-gradients with Nesterov's momentum (accelerated_projection.py, `density_solver = "accelerated"`,
-the default here: 5.3 iterations a step on the dam break against 6.9, the still tank's floor
-noise 0.03 % against 0.32 %) or by the papers' projected relaxed Jacobi iterations
-(projected_jacobi.py, `density_solver = "jacobi"`, which says why not conjugate gradients: used
+after the step), solved on kappa >= 0 (a bound-constrained quadratic programme) by the papers'
+projected relaxed Jacobi iterations (projected_jacobi.py, `density_solver = "jacobi"`, the
+default) or by projected gradients with Nesterov's momentum (accelerated_projection.py,
+`density_solver = "accelerated"`: 5.3 iterations a step on the dam break against 6.9, but still
+water noisier: the still tank's floor noise over [9, 10] s at five cfl values from 0.19 to 0.21
+0.04-3.1 %, median 0.67 %, against Jacobi's 0.07-0.33 %, median 0.18 %; docs/results.md). Why
+not conjugate gradients (projected_jacobi.py says more): used
 first, they left tension in their solution, a poor warm start, 2 wall crossings at the dam
 break's impact and 0.65 % of noise in still water against 0.05-0.17 %, the surface held at zero
 in both); the divergence solve's b_i = dt D_i(v), two-sided, by conjugate
@@ -461,12 +464,11 @@ class DFSPH(Scheme):
     wall_mirror: bool = True  # Akinci's walls with the fluid's stiffness mirrored onto them (module docstring)
     density_stats: SolveStats = field(default_factory=SolveStats)
     divergence_stats: SolveStats = field(default_factory=SolveStats)
-    solver: AcceleratedProjection | ProjectedJacobi = field(default_factory=AcceleratedProjection)  # the density solve's
+    solver: ProjectedJacobi | AcceleratedProjection = field(default_factory=ProjectedJacobi)  # the density solve's
 
     name = "dfsph"
     divergence_solve = True  # the velocities made divergence-free before the explicit forces (iisph: not)
     surface_held = False  # every fluid particle an unknown (iisph holds the free surface's at kappa = 0)
-    default_solver = "accelerated"  # the density solve's, where the case names none (DENSITY_SOLVERS)
     options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "divergence_error",
                "min_iterations", "max_iterations", "density_solver")
     wall_treatments = ("dynamic",)
@@ -494,7 +496,7 @@ class DFSPH(Scheme):
                    gravity=_vec3(case.gravity, case.dim), alpha_av=case.alpha, beta=case.beta, c0=case.sound_speed,
                    nu=case.nu if case.viscosity == "laminar" else 0.0, cfl=case.cfl, density_error=case.density_error,
                    divergence_error=case.divergence_error, min_iterations=case.min_iterations,
-                   max_iterations=case.max_iterations, solver=DENSITY_SOLVERS[case.density_solver or cls.default_solver]())
+                   max_iterations=case.max_iterations, solver=DENSITY_SOLVERS[case.density_solver]())
 
     @classmethod
     def validate(cls, case) -> None:
@@ -505,8 +507,7 @@ class DFSPH(Scheme):
             v = getattr(case, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo < v < hi:
                 bad(name, v, f"a number in ({lo:g}, {hi:g}) (a fraction of rho0)")
-        if case.density_solver is not None and (not isinstance(case.density_solver, str)
-                                                or case.density_solver not in DENSITY_SOLVERS):
+        if not isinstance(case.density_solver, str) or case.density_solver not in DENSITY_SOLVERS:
             bad("density_solver", case.density_solver, ", ".join(map(repr, DENSITY_SOLVERS)))
         lo_it, hi_it = case.min_iterations, case.max_iterations
         if isinstance(lo_it, bool) or not isinstance(lo_it, int) or lo_it < 0:

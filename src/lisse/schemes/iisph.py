@@ -11,11 +11,10 @@ compression the advected velocities v* would leave, b_i = rho^_i + dt D_i(v*) - 
 the pressure acceleration, A kappa = -dt^2 D(a^p(kappa)) (kappa = p / rho0 at rest density
 [m^2/s^2]); its diagonal a_ii (the paper's eq. 11, from d_ii and d_ji) is dt^2 / alpha_i, alpha
 the DFSPH factor, exactly (tested); the paper's iterations (eq. 12, p = max(p, 0)) are the
-projected relaxed Jacobi iterations of projected_jacobi.py, the default here (`density_solver =
-"accelerated"`, dfsph's default, takes fewer iterations, 19.7 against 27.1 a step on the still
-tank, but doubles its floor noise, 1.25 -> 2.38 %, and its RMS speed, 0.59 -> 1.15 % of sqrt(g
-H): without the divergence solve the density solve's leftover error is what moves still water,
-and the accelerated iterations leave it rougher). One step, the paper's Algorithm 1: the explicit forces, v* = v^n + dt a^n, the pressure
+projected relaxed Jacobi iterations of projected_jacobi.py, the default (`density_solver =
+"accelerated"` takes fewer iterations, 19.7 against 27.1 a step on the still tank, but doubled
+its floor noise, 1.25 -> 2.38 %, and its RMS speed, 0.59 -> 1.15 % of sqrt(g H), in one run).
+One step, the paper's Algorithm 1: the explicit forces, v* = v^n + dt a^n, the pressure
 solve, v^{n+1} = v* + dt a^p, x^{n+1} = x^n + dt v^{n+1} (symplectic Euler). The solve starts as
 dfsph's does, from the last step's kappa scaled by the multiple with the least error in A's
 energy norm (the paper halves it: p^0 = 0.5 p(t - dt)). Shared too: the summed density, the
@@ -49,7 +48,6 @@ class IISPH(DFSPH):
     name = "iisph"
     divergence_solve = False
     surface_held = True  # the free surface's particles at kappa = 0 (module docstring)
-    default_solver = "jacobi"  # the paper's; with momentum the still tank's floor noise doubled (module docstring)
     options = ("alpha", "beta", "viscosity", "nu", "coef_sound", "c0", "density_error", "min_iterations",
                "max_iterations", "density_solver")
 
