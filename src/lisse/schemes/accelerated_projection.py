@@ -26,7 +26,10 @@ shrinks by only 1 - omega lambda_min an iteration. The step s = 1 / lambda_max i
 
 Why (docs/results.md, "The density solve with momentum"): on the dam break at dp = 0.0175 m,
 projected Jacobi took 6.9 density iterations a step at cfl 0.2 and 20.4 at 0.4 (a longer step
-asks for a larger change of the pressure); with momentum 5.3 and 11.6. Tried first, not kept:
+asks for a larger change of the pressure); with momentum 5.3 and 11.6. Not the default
+(`density_solver = "jacobi"` is): still water is noisier with it, the still tank's floor noise
+over [9, 10] s 0.04-3.1 % at cfl 0.19-0.21 (median 0.67 %) against Jacobi's 0.07-0.33 % (median
+0.18 %), for a reason not found. Tried first, not kept:
 conjugate gradients with proportioning and gradient projections (MPRGP, Dostal & Schoeberl 2005),
 the standard method for this problem: of 2,815 iterations over the dam break's first 0.3 s,
 2,606 were expansion steps (some free-surface row hit kappa = 0 along almost every conjugate
