@@ -127,7 +127,7 @@ def test_deep_still_water_under_dfsph_is_noted_with_the_cfl_it_needs():
     def lines(**kw):
         return preflight(Simulation(lisse.builtin_case("hydrostatic", scheme="dfsph", t_end=0.1, **kw)).system).lines
 
-    assert not any(s.startswith("note: still water") for s in lines())
+    assert not any(s.startswith("note: water standing") for s in lines())
     deep = lines(dp=0.05, fluids=(FluidBlock(Box((0.0, 0.0), (1.0, 6.0))),), walls=(Wall(Tank((0.0, 0.0), (1.0, 6.2))),))
-    note = next(s for s in deep if s.startswith("note: still water"))
+    note = next(s for s in deep if s.startswith("note: water standing"))
     assert "6 m deep (80 h)" in note and f"use cfl <= {math.sqrt(0.075 / 6.0):.3g} (1 h / sqrt(g H))" in note

@@ -917,8 +917,10 @@ class DFSPH(Scheme):
         rest = self.cfl * math.sqrt(self.h / case.g_norm) if case.g_norm > 0 else 0.0  # the force limit in still water
         stable = DEEP_WATER * self.h / math.sqrt(case.g_norm * case.depth) if case.g_norm > 0 else math.inf
         if rest > stable:
-            report.lines.append(f"note: still water {case.depth:.3g} m deep ({case.depth / self.h:.0f} h) is unstable "
-                                f"under {self.name} at this cfl (its step at rest, {rest:.3g} s, is above "
-                                f"{DEEP_WATER:g} h / sqrt(g H) = {stable:.3g} s: the pressure level's own stiffness, "
-                                f"docs/results.md); use cfl <= {math.sqrt(self.h / case.depth):.3g} (1 h / sqrt(g H))")
+            report.lines.append(f"note: water standing {case.depth:.3g} m deep ({case.depth / self.h:.0f} h) is unstable "
+                                f"under {self.name} at this cfl while it stands still (its step at rest, {rest:.3g} s, "
+                                f"is above {DEEP_WATER:g} h / sqrt(g H) = {stable:.3g} s: the pressure level's own "
+                                f"stiffness, docs/results.md); for still or slow water use cfl <= "
+                                f"{math.sqrt(self.h / case.depth):.3g} (1 h / sqrt(g H)); a flow as fast as a dam "
+                                "break's takes steps set by its speed instead")
         return self._limit(v_exp, case.g_norm**2, 0.0, math.inf)
