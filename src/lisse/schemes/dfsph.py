@@ -440,7 +440,7 @@ class SolveStats:
 class DFSPH(Scheme):
     """The divergence-free incompressible scheme: its solvers and its own step.
 
-    kernel, h [m], rho0 [kg/m^3], dim, gravity (3-vector, m/s^2), alpha, beta, c0 [m/s] (the
+    kernel, h [m], rho0 [kg/m^3], dim, gravity (3-vector, m/s^2), dp [m], alpha, beta, c0 [m/s] (the
     artificial viscosity's scale), nu [m^2/s] (laminar viscosity, 0: none), cfl, density_error
     and divergence_error (the solvers' tolerances, fractions), min_iterations, max_iterations.
     """
@@ -450,7 +450,7 @@ class DFSPH(Scheme):
     rho0: float
     dim: int
     gravity: np.ndarray
-    dp: float = 0.0  # the particle spacing [m] (the velocity limit's diameter; 0: h / 1.5)
+    dp: float  # the particle spacing [m]: the velocity limit's particle diameter
     alpha_av: float = 0.02
     beta: float = 0.0
     c0: float = 0.0
@@ -804,7 +804,7 @@ class DFSPH(Scheme):
         h, cfl = self.h, self.cfl
         dt = dt_max
         if v_max > 0:  # Bender & Koschier's 0.4 d / v_max at cfl = 0.2 (module docstring)
-            dt = min(dt, 2.0 * cfl * (self.dp or h / 1.5) / v_max)
+            dt = min(dt, 2.0 * cfl * self.dp / v_max)
         if a2 > 0:
             dt = min(dt, cfl * math.sqrt(h / math.sqrt(a2)))
         nu = max(self.nu, self.alpha_av * self.c0 * h / (2 * (self.dim + 2)))
